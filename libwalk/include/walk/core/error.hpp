@@ -1,0 +1,20 @@
+#pragma once
+/// \file
+/// The one exception type of walk, for configuration and input-file errors.
+///
+/// Control loops never throw: they return a status. Everything that reads a file or a
+/// configuration throws walk::Error with a message that names the file, the key path and the
+/// expected-versus-got values.
+
+#include <stdexcept>
+#include <string>
+
+namespace walk {
+
+/// Configuration or input error; what() names the file, key and the offending value.
+class Error : public std::runtime_error {
+ public:
+  explicit Error(const std::string& message) : std::runtime_error(message) {}
+};
+
+}  // namespace walk
