@@ -12,6 +12,13 @@ function(walk_add_library name)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/src/*.cpp)
   file(GLOB_RECURSE headers CONFIGURE_DEPENDS ${dir}/include/*.hpp)
   set(target walk_${name})
+  if(NOT sources)
+    # A component whose sources have not been written yet still makes a (nearly empty) library,
+    # so that targets depending on it link.
+    set(placeholder ${CMAKE_CURRENT_BINARY_DIR}/walk_${name}_component.cpp)
+    file(WRITE ${placeholder} "namespace walk { extern const char* const k_${name}_component; const char* const k_${name}_component = \"${name}\"; }\n")
+    set(sources ${placeholder})
+  endif()
   add_library(${target} ${sources} ${headers})
   add_library(walk::${name} ALIAS ${target})
   set_target_properties(${target} PROPERTIES
