@@ -1,0 +1,7 @@
+# trot gait (MIT Cheetah table): legs FR, FL, HR, HL; stance of leg i starts at segment
+# offsets[i] and lasts durations[i] of the cycle's segments.
+name: trot
+segments: 10
+segment_duration: 0.03
+offsets: [0, 5, 5, 0]
+durations: [5, 5, 5, 5]

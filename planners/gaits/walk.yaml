@@ -1,0 +1,7 @@
+# walk gait (MIT Cheetah table): legs FR, FL, HR, HL; stance of leg i starts at segment
+# offsets[i] and lasts durations[i] of the cycle's segments.
+name: walk
+segments: 10
+segment_duration: 0.03
+offsets: [0, 3, 5, 8]
+durations: [5, 5, 5, 5]
