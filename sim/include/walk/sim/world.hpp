@@ -1,0 +1,147 @@
+#pragma once
+/// \file
+/// One ODE physics world: gravity, time step, contact model, terrain and free rigid bodies.
+///
+/// Every World owns its own ODE world, collision spaces and contact-joint group; nothing is
+/// shared between worlds, so several worlds can live in one process and step in parallel
+/// threads (ODE is initialised once per process and per thread automatically).
+///
+/// Contact model: every contact point is a soft unilateral constraint with a normal spring
+/// kp [N/m] and damper kd [N s/m] realised by ODE's error-reduction and constraint-force-mixing
+/// parameters for the step h:
+///   ERP = h kp / (h kp + kd),   CFM = 1 / (h kp + kd),
+/// and a Coulomb friction pyramid with coefficient mu (ODE's dContactApprox1: the friction
+/// bound of each tangent direction is mu times the normal force of the same contact).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "walk/sim/terrain.hpp"
+
+namespace walk::sim {
+
+/// How ODE solves the constraint problem of each step.
+enum class StepMethod {
+  Dantzig,    ///< dWorldStep: exact LCP (Dantzig pivoting), O(m^3); accurate, deterministic
+  QuickStep,  ///< dWorldQuickStep: projected Gauss-Seidel with `iterations` sweeps; fast
+};
+
+/// Name of a step method in scenario files ("dantzig", "quickstep").
+std::string stepMethodName(StepMethod method);
+/// Inverse of stepMethodName(); throws walk::Error naming the valid names.
+StepMethod stepMethodFromName(const std::string& name);
+
+/// Ground-contact parameters, per contact point.
+struct ContactConfig {
+  /// Normal stiffness kp of one contact point [N/m] (> 0).
+  double stiffness = 5.0e5;
+  /// Normal damping kd of one contact point [N s/m] (>= 0).
+  double damping = 2.0e3;
+  /// Coulomb friction coefficient mu (>= 0; 0 is frictionless).
+  double friction = 0.8;
+  /// Maximum number of contact points per pair of colliding geometries (1..64).
+  int max_contacts = 4;
+
+  /// ERP = h kp / (h kp + kd) for step h [s].
+  double erp(double h) const { return h * stiffness / (h * stiffness + damping); }
+  /// CFM = 1 / (h kp + kd) for step h [s] (units m/(N s), ODE's convention).
+  double cfm(double h) const { return 1.0 / (h * stiffness + damping); }
+};
+
+/// Parameters of a World.
+struct WorldConfig {
+  /// Gravity acceleration in world [m/s^2].
+  Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
+  /// Integration step h [s] (> 0).
+  double time_step = 1.0e-3;
+  /// Constraint solver.
+  StepMethod method = StepMethod::Dantzig;
+  /// QuickStep sweeps per step (>= 1). Up to 8 sweeps ODE never reorders the rows randomly,
+  /// so runs are deterministic even with worlds stepping in parallel threads; above 8 the
+  /// world saves and restores ODE's random seed around the step under a process-wide lock.
+  int iterations = 8;
+  /// Error reduction of the robot joints (ODE global ERP, 0..1).
+  double joint_erp = 0.2;
+  /// Constraint force mixing of the robot joints (ODE global CFM, >= 0).
+  double joint_cfm = 1.0e-10;
+  /// Ground contact model.
+  ContactConfig contact;
+  /// Ground geometry.
+  TerrainConfig terrain;
+};
+
+/// Throws walk::Error naming the field when a parameter is out of range.
+void validate(const WorldConfig& config);
+
+/// Contact wrench that the environment applies to one body during the last step, summed over
+/// its contact points, in world coordinates.
+struct ContactWrench {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< total contact force on the body [N]
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();  ///< about the body's CoM [N m]
+  int contacts = 0;                                  ///< number of contact points
+};
+
+/// Pose and velocity of a rigid body's centre of mass, world coordinates.
+struct BodyState {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();          ///< CoM [m]
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< body -> world
+  Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();   ///< CoM velocity [m/s]
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  ///< [rad/s]
+};
+
+class Robot;
+
+/// A physics world. Not copyable; move-only through std::unique_ptr if needed.
+class World {
+ public:
+  /// Builds the ODE world and the terrain; throws walk::Error for an invalid config.
+  explicit World(const WorldConfig& config = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const WorldConfig& config() const;
+  /// Integration step h [s].
+  double timeStep() const;
+  /// Simulated time [s] = stepCount() * h.
+  double time() const;
+  /// Number of steps taken.
+  std::int64_t stepCount() const;
+
+  /// One step: collision detection, contact joints, forces accumulated since the last step,
+  /// integration by h, contact-force readout. Allocates nothing after the first steps and
+  /// never throws.
+  void step();
+
+  /// Analytic height of the terrain surface under (x, y) in world [m].
+  double terrainHeight(double x, double y) const;
+
+  /// Adds a free box (mass [kg], edge lengths [m]) with its centre at `pose`; returns its id.
+  int addBox(double mass, const Eigen::Vector3d& size, const Eigen::Isometry3d& pose);
+  /// Adds a free sphere (mass [kg], radius [m]) centred at `position`; returns its id.
+  int addSphere(double mass, double radius, const Eigen::Vector3d& position);
+  /// State of free body `id`.
+  BodyState bodyState(int id) const;
+  /// Sets the CoM linear and angular velocity of free body `id` (world) [m/s, rad/s].
+  void setBodyVelocity(int id, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular);
+  /// Contact wrench on free body `id` during the last step.
+  const ContactWrench& bodyContactWrench(int id) const;
+  /// Adds a force [N] at world point `point` [m] to free body `id` for the next step.
+  void addBodyForce(int id, const Eigen::Vector3d& force, const Eigen::Vector3d& point);
+
+  /// Number of ODE solver messages (e.g. "LCP internal error") raised while stepping.
+  std::int64_t solverMessages() const;
+
+  struct Impl;
+  /// Engine internals (used by Robot; the type is private to walk::sim).
+  Impl& impl() { return *impl_; }
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace walk::sim

@@ -1,0 +1,366 @@
+#include "walk/sim/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <random>
+#include <sstream>
+
+#include "ode_context.hpp"
+#include "walk/core/error.hpp"
+#include "world_impl.hpp"
+
+namespace walk::sim {
+
+std::string stepMethodName(StepMethod method) {
+  return method == StepMethod::Dantzig ? "dantzig" : "quickstep";
+}
+
+StepMethod stepMethodFromName(const std::string& name) {
+  if (name == "dantzig") return StepMethod::Dantzig;
+  if (name == "quickstep") return StepMethod::QuickStep;
+  throw Error("world.method: expected one of dantzig, quickstep; got '" + name + "'");
+}
+
+namespace {
+
+void require(bool ok, const std::string& field, const std::string& expected, double got) {
+  if (ok) return;
+  std::ostringstream s;
+  s << "world." << field << ": expected " << expected << ", got " << got;
+  throw Error(s.str());
+}
+
+// ODE's random generator is process-wide; QuickStep above 8 sweeps reorders rows with it.
+std::mutex& odeRandomMutex() {
+  static std::mutex m;
+  return m;
+}
+
+// Uniform double in [0, 1) from the top 53 bits (the same on every platform).
+double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+}  // namespace
+
+void validate(const WorldConfig& c) {
+  require(c.gravity.allFinite(), "gravity", "finite components", c.gravity.norm());
+  require(c.time_step > 0 && std::isfinite(c.time_step), "time_step", "a number > 0",
+          c.time_step);
+  require(c.iterations >= 1, "iterations", "an integer >= 1", c.iterations);
+  require(c.joint_erp >= 0 && c.joint_erp <= 1, "joint_erp", "a number in [0, 1]", c.joint_erp);
+  require(c.joint_cfm >= 0, "joint_cfm", "a number >= 0", c.joint_cfm);
+  require(c.contact.stiffness > 0 && std::isfinite(c.contact.stiffness), "contact.stiffness",
+          "a number > 0", c.contact.stiffness);
+  require(c.contact.damping >= 0 && std::isfinite(c.contact.damping), "contact.damping",
+          "a number >= 0", c.contact.damping);
+  require(c.contact.friction >= 0 && std::isfinite(c.contact.friction), "contact.friction",
+          "a number >= 0", c.contact.friction);
+  require(c.contact.max_contacts >= 1 && c.contact.max_contacts <= 64, "contact.max_contacts",
+          "an integer in [1, 64]", c.contact.max_contacts);
+  validate(c.terrain);
+}
+
+// ---- Impl -------------------------------------------------------------------------------
+
+BodySensor* World::Impl::addSensor(dBodyID body) {
+  sensors.push_back(BodySensor{body, {}});
+  BodySensor* s = &sensors.back();
+  dBodySetData(body, s);
+  return s;
+}
+
+FeedbackRecord* World::Impl::nextFeedback() {
+  const std::size_t chunk = feedback_used / kChunk;
+  if (chunk == feedback_chunks.size()) {
+    feedback_chunks.push_back(std::make_unique<std::array<FeedbackRecord, kChunk>>());
+  }
+  FeedbackRecord* r = &(*feedback_chunks[chunk])[feedback_used % kChunk];
+  ++feedback_used;
+  return r;
+}
+
+void World::Impl::nearCallback(void* data, dGeomID g1, dGeomID g2) {
+  auto* self = static_cast<World::Impl*>(data);
+  if (dGeomIsSpace(g1) || dGeomIsSpace(g2)) {
+    dSpaceCollide2(g1, g2, data, &World::Impl::nearCallback);
+    return;
+  }
+  self->collide(g1, g2);
+}
+
+void World::Impl::collide(dGeomID g1, dGeomID g2) {
+  // Category filter: robots do not collide with themselves, terrain not with terrain.
+  if (!(dGeomGetCategoryBits(g1) & dGeomGetCollideBits(g2)) &&
+      !(dGeomGetCategoryBits(g2) & dGeomGetCollideBits(g1))) {
+    return;
+  }
+  dBodyID b1 = dGeomGetBody(g1);
+  dBodyID b2 = dGeomGetBody(g2);
+  if (b1 == b2) return;  // same body or both static
+  if (b1 && b2 && dAreConnectedExcluding(b1, b2, dJointTypeContact)) return;
+
+  const int n = dCollide(g1, g2, config.contact.max_contacts, &contact_buffer[0].geom,
+                         sizeof(dContact));
+  for (int i = 0; i < n; ++i) {
+    dContact& c = contact_buffer[static_cast<std::size_t>(i)];
+    c.surface = surface;
+    dJointID j = dJointCreateContact(world, contact_group, &c);
+    dJointAttach(j, b1, b2);
+    auto* s1 = b1 ? static_cast<BodySensor*>(dBodyGetData(b1)) : nullptr;
+    auto* s2 = b2 ? static_cast<BodySensor*>(dBodyGetData(b2)) : nullptr;
+    if (s1 || s2) {
+      FeedbackRecord* r = nextFeedback();
+      r->sensor1 = s1;
+      r->sensor2 = s2;
+      dJointSetFeedback(j, &r->feedback);
+    }
+  }
+}
+
+// ---- World ------------------------------------------------------------------------------
+
+World::World(const WorldConfig& config) : impl_(std::make_unique<Impl>()) {
+  validate(config);
+  detail::ensureOdeThread();
+  Impl& m = *impl_;
+  m.config = config;
+  const double h = config.time_step;
+
+  m.world = dWorldCreate();
+  // ODE's default step threading is shared by every world; give each world its own.
+  m.threading = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(
+      m.world, dThreadingImplementationGetFunctions(m.threading), m.threading);
+  dWorldSetGravity(m.world, config.gravity.x(), config.gravity.y(), config.gravity.z());
+  dWorldSetERP(m.world, config.joint_erp);
+  dWorldSetCFM(m.world, config.joint_cfm);
+  dWorldSetQuickStepNumIterations(m.world, config.iterations);
+  dWorldSetContactSurfaceLayer(m.world, 0.0);
+  dWorldSetContactMaxCorrectingVel(m.world, dInfinity);
+  dWorldSetAutoDisableFlag(m.world, 0);
+  m.dynamic_space = dSimpleSpaceCreate(nullptr);
+  m.terrain_space = dHashSpaceCreate(nullptr);
+  m.contact_group = dJointGroupCreate(0);
+
+  m.surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
+  m.surface.mu = config.contact.friction;
+  m.surface.soft_erp = config.contact.erp(h);
+  m.surface.soft_cfm = config.contact.cfm(h);
+  m.contact_buffer.resize(static_cast<std::size_t>(config.contact.max_contacts));
+
+  // Terrain geometry.
+  const TerrainConfig& t = config.terrain;
+  auto addStatic = [&](dGeomID g) {
+    dGeomSetCategoryBits(g, kTerrainCategory);
+    dGeomSetCollideBits(g, kRobotCategory | kFreeCategory);
+    m.terrain_geoms.push_back(g);
+  };
+  auto addBox = [&](double cx, double cy, double zlo, double zhi, double sx, double sy) {
+    dGeomID g = dCreateBox(m.terrain_space, sx, sy, zhi - zlo);
+    dGeomSetPosition(g, cx, cy, 0.5 * (zlo + zhi));
+    addStatic(g);
+  };
+  if (t.type == TerrainType::Slope) {
+    const double a = t.slope_angle, d = t.slope_direction;
+    const Eigen::Vector3d n(-std::sin(a) * std::cos(d), -std::sin(a) * std::sin(d), std::cos(a));
+    addStatic(dCreatePlane(m.terrain_space, n.x(), n.y(), n.z(), n.z() * t.height));
+  } else {
+    addStatic(dCreatePlane(m.terrain_space, 0, 0, 1, t.height));
+  }
+  if (t.type == TerrainType::Stairs) {
+    for (int i = 0; i < t.stair_count; ++i) {
+      const double x0 = t.stair_start + i * t.stair_run;
+      const double len = (i + 1 == t.stair_count) ? t.stair_landing : t.stair_run;
+      addBox(x0 + 0.5 * len, 0.0, t.height - 0.05, t.height + (i + 1) * t.stair_rise, len,
+             t.stair_width);
+    }
+  }
+  if (t.type == TerrainType::Rough) {
+    m.rough_cells = static_cast<int>(std::ceil(t.rough_extent / t.rough_cell - 1e-9));
+    std::mt19937_64 rng(t.rough_seed);
+    m.rough_tops.resize(static_cast<std::size_t>(m.rough_cells) * m.rough_cells);
+    const double x0 = -0.5 * m.rough_cells * t.rough_cell;
+    for (int i = 0; i < m.rough_cells; ++i) {
+      for (int j = 0; j < m.rough_cells; ++j) {
+        const double top = t.height + t.rough_amplitude * uniform01(rng);
+        m.rough_tops[static_cast<std::size_t>(i) * m.rough_cells + j] = top;
+        addBox(x0 + (i + 0.5) * t.rough_cell, x0 + (j + 0.5) * t.rough_cell, t.height - 0.05,
+               top, t.rough_cell, t.rough_cell);
+      }
+    }
+  }
+}
+
+World::~World() {
+  if (!impl_) return;
+  detail::ensureOdeThread();
+  Impl& m = *impl_;
+  dJointGroupDestroy(m.contact_group);
+  dSpaceDestroy(m.dynamic_space);  // destroys the geoms it holds (cleanup mode on)
+  dSpaceDestroy(m.terrain_space);
+  dWorldSetStepThreadingImplementation(m.world, nullptr, nullptr);
+  dWorldDestroy(m.world);  // destroys bodies and joints
+  dThreadingFreeImplementation(m.threading);
+}
+
+const WorldConfig& World::config() const { return impl_->config; }
+double World::timeStep() const { return impl_->config.time_step; }
+double World::time() const { return static_cast<double>(impl_->steps) * impl_->config.time_step; }
+std::int64_t World::stepCount() const { return impl_->steps; }
+std::int64_t World::solverMessages() const { return impl_->messages; }
+
+void World::step() {
+  Impl& m = *impl_;
+  detail::ensureOdeThread();
+  const std::int64_t messages_before = detail::odeMessageCount();
+
+  // Contacts for this step.
+  m.feedback_used = 0;
+  dSpaceCollide(m.dynamic_space, &m, &Impl::nearCallback);
+  dSpaceCollide2(reinterpret_cast<dGeomID>(m.dynamic_space),
+                 reinterpret_cast<dGeomID>(m.terrain_space), &m, &Impl::nearCallback);
+
+  // Integrate.
+  const double h = m.config.time_step;
+  if (m.config.method == StepMethod::Dantzig) {
+    dWorldStep(m.world, h);
+  } else if (m.config.iterations <= 8) {
+    dWorldQuickStep(m.world, h);
+  } else {
+    std::lock_guard<std::mutex> lock(odeRandomMutex());
+    dRandSetSeed(m.ode_seed);
+    dWorldQuickStep(m.world, h);
+    m.ode_seed = dRandGetSeed();
+  }
+
+  // Contact wrenches of this step.
+  for (BodySensor& s : m.sensors) s.last = ContactWrench{};
+  for (std::size_t k = 0; k < m.feedback_used; ++k) {
+    const FeedbackRecord& r = (*m.feedback_chunks[k / Impl::kChunk])[k % Impl::kChunk];
+    if (r.sensor1) {
+      r.sensor1->last.force += toEigen(r.feedback.f1);
+      r.sensor1->last.torque += toEigen(r.feedback.t1);
+      ++r.sensor1->last.contacts;
+    }
+    if (r.sensor2) {
+      r.sensor2->last.force += toEigen(r.feedback.f2);
+      r.sensor2->last.torque += toEigen(r.feedback.t2);
+      ++r.sensor2->last.contacts;
+    }
+  }
+  dJointGroupEmpty(m.contact_group);
+  ++m.steps;
+  m.messages += detail::odeMessageCount() - messages_before;
+}
+
+double World::terrainHeight(double x, double y) const {
+  const Impl& m = *impl_;
+  const TerrainConfig& t = m.config.terrain;
+  switch (t.type) {
+    case TerrainType::Plane: return t.height;
+    case TerrainType::Slope:
+      return t.height + std::tan(t.slope_angle) *
+                            (x * std::cos(t.slope_direction) + y * std::sin(t.slope_direction));
+    case TerrainType::Stairs: {
+      if (std::abs(y) > 0.5 * t.stair_width || x < t.stair_start) return t.height;
+      const double end = t.stair_start + (t.stair_count - 1) * t.stair_run + t.stair_landing;
+      if (x > end) return t.height;
+      const int i = std::min(static_cast<int>(std::floor((x - t.stair_start) / t.stair_run)),
+                             t.stair_count - 1);
+      return t.height + (i + 1) * t.stair_rise;
+    }
+    case TerrainType::Rough: {
+      const double x0 = -0.5 * m.rough_cells * t.rough_cell;
+      const int i = static_cast<int>(std::floor((x - x0) / t.rough_cell));
+      const int j = static_cast<int>(std::floor((y - x0) / t.rough_cell));
+      if (i < 0 || j < 0 || i >= m.rough_cells || j >= m.rough_cells) return t.height;
+      return m.rough_tops[static_cast<std::size_t>(i) * m.rough_cells + j];
+    }
+  }
+  return t.height;
+}
+
+// ---- free bodies ------------------------------------------------------------------------
+
+namespace {
+void requireFreeBody(const World::Impl& m, int id) {
+  if (id < 0 || id >= static_cast<int>(m.free_bodies.size())) {
+    throw Error("World: no free body with id " + std::to_string(id));
+  }
+}
+}  // namespace
+
+int World::addBox(double mass, const Eigen::Vector3d& size, const Eigen::Isometry3d& pose) {
+  if (!(mass > 0) || !(size.minCoeff() > 0)) {
+    throw Error("World::addBox: expected mass > 0 and edge lengths > 0");
+  }
+  detail::ensureOdeThread();
+  Impl& m = *impl_;
+  dBodyID b = dBodyCreate(m.world);
+  dMass dm;
+  dMassSetBoxTotal(&dm, mass, size.x(), size.y(), size.z());
+  dBodySetMass(b, &dm);
+  dBodySetPosition(b, pose.translation().x(), pose.translation().y(), pose.translation().z());
+  dQuaternion q;
+  quatToOde(Eigen::Quaterniond(pose.rotation()), q);
+  dBodySetQuaternion(b, q);
+  dGeomID g = dCreateBox(m.dynamic_space, size.x(), size.y(), size.z());
+  dGeomSetBody(g, b);
+  dGeomSetCategoryBits(g, kFreeCategory);
+  dGeomSetCollideBits(g, kTerrainCategory | kRobotCategory | kFreeCategory);
+  m.free_bodies.push_back(b);
+  m.free_sensors.push_back(m.addSensor(b));
+  return static_cast<int>(m.free_bodies.size()) - 1;
+}
+
+int World::addSphere(double mass, double radius, const Eigen::Vector3d& position) {
+  if (!(mass > 0) || !(radius > 0)) {
+    throw Error("World::addSphere: expected mass > 0 and radius > 0");
+  }
+  detail::ensureOdeThread();
+  Impl& m = *impl_;
+  dBodyID b = dBodyCreate(m.world);
+  dMass dm;
+  dMassSetSphereTotal(&dm, mass, radius);
+  dBodySetMass(b, &dm);
+  dBodySetPosition(b, position.x(), position.y(), position.z());
+  dGeomID g = dCreateSphere(m.dynamic_space, radius);
+  dGeomSetBody(g, b);
+  dGeomSetCategoryBits(g, kFreeCategory);
+  dGeomSetCollideBits(g, kTerrainCategory | kRobotCategory | kFreeCategory);
+  m.free_bodies.push_back(b);
+  m.free_sensors.push_back(m.addSensor(b));
+  return static_cast<int>(m.free_bodies.size()) - 1;
+}
+
+BodyState World::bodyState(int id) const {
+  requireFreeBody(*impl_, id);
+  dBodyID b = impl_->free_bodies[static_cast<std::size_t>(id)];
+  BodyState s;
+  s.position = toEigen(dBodyGetPosition(b));
+  s.orientation = quatFromOde(dBodyGetQuaternion(b));
+  s.linear_velocity = toEigen(dBodyGetLinearVel(b));
+  s.angular_velocity = toEigen(dBodyGetAngularVel(b));
+  return s;
+}
+
+void World::setBodyVelocity(int id, const Eigen::Vector3d& linear,
+                            const Eigen::Vector3d& angular) {
+  requireFreeBody(*impl_, id);
+  dBodyID b = impl_->free_bodies[static_cast<std::size_t>(id)];
+  dBodySetLinearVel(b, linear.x(), linear.y(), linear.z());
+  dBodySetAngularVel(b, angular.x(), angular.y(), angular.z());
+}
+
+const ContactWrench& World::bodyContactWrench(int id) const {
+  requireFreeBody(*impl_, id);
+  return impl_->free_sensors[static_cast<std::size_t>(id)]->last;
+}
+
+void World::addBodyForce(int id, const Eigen::Vector3d& force, const Eigen::Vector3d& point) {
+  requireFreeBody(*impl_, id);
+  dBodyAddForceAtPos(impl_->free_bodies[static_cast<std::size_t>(id)], force.x(), force.y(),
+                     force.z(), point.x(), point.y(), point.z());
+}
+
+}  // namespace walk::sim
