@@ -1,0 +1,548 @@
+// Goldfarb-Idnani dual active-set QP solver.
+//
+// EIGEN_RUNTIME_NO_MALLOC makes Eigen's allocation guard (Eigen::internal::set_is_malloc_allowed)
+// effective for the code of this file, so a test can forbid heap allocation around solve().
+#define EIGEN_RUNTIME_NO_MALLOC
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include <walk/core/error.hpp>
+#include <walk/core/qp/qp_solver.hpp>
+
+namespace walk {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+// Constraint identifiers: id in [0, m) is row id of C, id in [m, m + n) is the bound of variable
+// id - m. Every active constraint is written in the ">=" form a n_id' x >= a b_id with a = +1 for
+// a lower side or an equality and a = -1 for an upper side.
+struct ActiveSetQpSolver::Workspace {
+  Workspace(int nmax, int mmax)
+      : L(nmax, nmax),
+        J(nmax, nmax),
+        R(nmax, nmax),
+        x(nmax),
+        d(nmax),
+        z(nmax),
+        r(nmax),
+        u(nmax + 1),
+        jtg(nmax),
+        y(nmax),
+        hx(nmax),
+        cx(mmax),
+        row_scale(mmax),
+        active_id(nmax),
+        active_sign(nmax),
+        active_eq(nmax),
+        state(mmax + nmax),
+        prev_id(nmax),
+        prev_sign(nmax) {}
+
+  Eigen::MatrixXd L;  // (nmax x nmax) Cholesky factor of H, lower triangle
+  Eigen::MatrixXd J;  // (nmax x nmax) L^-T Q: first q columns span the active normals
+  Eigen::MatrixXd R;  // (nmax x nmax) upper triangular, J1' N = R (q x q)
+  Eigen::VectorXd x;  // (nmax) primal iterate
+  Eigen::VectorXd d;  // (nmax) J' n_p of the constraint being added
+  Eigen::VectorXd z;  // (nmax) primal step direction J2 d2
+  Eigen::VectorXd r;  // (nmax) dual step direction R^-1 d1
+  Eigen::VectorXd u;  // (nmax + 1) multipliers of the active set (>= 0 for inequalities)
+  Eigen::VectorXd jtg;  // (nmax) J' g for the final refinement
+  Eigen::VectorXd y;  // (nmax) scratch
+  Eigen::VectorXd hx;  // (nmax) H x
+  Eigen::VectorXd cx;  // (mmax) C x
+  Eigen::VectorXd row_scale;  // (mmax) 1 / |C_j| (0 for a zero row)
+  Eigen::VectorXi active_id;    // (nmax) constraint id of active entry k
+  Eigen::VectorXi active_sign;  // (nmax) a = +1 (lower/equality) or -1 (upper)
+  Eigen::VectorXi active_eq;    // (nmax) 1 if entry k is an equality (never dropped)
+  Eigen::VectorXi state;  // (mmax + nmax) qp_active value per constraint id, 3 = redundant eq.
+  Eigen::VectorXi prev_id;    // (nmax) active set of the previous solve
+  Eigen::VectorXi prev_sign;  // (nmax)
+  int prev_q = 0;
+  int prev_n = -1;
+  int prev_m = -1;
+};
+
+namespace {
+
+constexpr int kRedundantEquality = 3;
+
+/// One solve's view of the data and the workspace; all members are references or scalars.
+class GoldfarbIdnani {
+ public:
+  GoldfarbIdnani(const QpProblemRef& p, const QpSettings& s, ActiveSetQpSolver::Workspace& w)
+      : p_(p), s_(s), w_(w), n_(static_cast<int>(p.g.size())), m_(static_cast<int>(p.C.rows())) {}
+
+  QpStatus run(QpResult& result, bool warm_start);
+
+ private:
+  // Bound of side a (+1 lower, -1 upper) of constraint id, in the ">=" form: a * bound.
+  double rhs(int id, int a) const {
+    if (id < m_) return a > 0 ? p_.lb[id] : -p_.ub[id];
+    return a > 0 ? p_.lx[id - m_] : -p_.ux[id - m_];
+  }
+  // a n_id' x at the current iterate (uses cx for rows, valid after updateCx()).
+  double rowValue(int id, int a) const {
+    const double v = id < m_ ? p_.C.row(id).dot(w_.x.head(n_)) : w_.x[id - m_];
+    return a * v;
+  }
+  bool finite(double v) const { return std::abs(v) < s_.infinity; }
+
+  bool factorize();
+  // d = J' (a n_id), z = J2 d2, r = R^-1 d1; returns |d2|^2 and sets dependent_.
+  double directions(int id, int a);
+  void addToActiveSet(int id, int a, bool equality);
+  void dropFromActiveSet(int k);
+  // Solution of the equality-constrained problem on the active set; u from the same.
+  void refineOnActiveSet();
+  void finish(QpResult& result, QpStatus status);
+
+  const QpProblemRef& p_;
+  const QpSettings& s_;
+  ActiveSetQpSolver::Workspace& w_;
+  const int n_;
+  const int m_;
+  int q_ = 0;
+  int iterations_ = 0;           // all active-set changes, reported
+  int inequality_changes_ = 0;   // changes in the main loop, limited by max_iterations
+  bool dependent_ = false;
+};
+
+bool GoldfarbIdnani::factorize() {
+  auto L = w_.L.topLeftCorner(n_, n_);
+  L = p_.H;
+  // In-place Cholesky on the workspace block (no allocation).
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L);
+  if (llt.info() != Eigen::Success) return false;
+  // A numerically singular H is reported as not convex.
+  const double dmax = L.diagonal().cwiseAbs().maxCoeff();
+  const double dmin = L.diagonal().cwiseAbs().minCoeff();
+  if (!(dmin > 1e-8 * dmax) || !std::isfinite(dmax)) return false;
+  // J = L^-T (upper triangular): column k solves L' j_k = e_k, nonzero in rows 0..k only.
+  auto J = w_.J.topLeftCorner(n_, n_);
+  J.setZero();
+  for (int k = 0; k < n_; ++k) {
+    J(k, k) = 1.0;
+    L.topLeftCorner(k + 1, k + 1).transpose().template triangularView<Eigen::Upper>().solveInPlace(
+        J.col(k).head(k + 1));
+  }
+  return true;
+}
+
+double GoldfarbIdnani::directions(int id, int a) {
+  auto J = w_.J.topLeftCorner(n_, n_);
+  auto d = w_.d.head(n_);
+  if (id < m_) {
+    d.noalias() = J.transpose() * p_.C.row(id).transpose();
+  } else {
+    d = J.row(id - m_).transpose();
+  }
+  if (a < 0) d = -d;
+  const int nf = n_ - q_;
+  w_.z.head(n_).noalias() = J.rightCols(nf) * d.tail(nf);
+  if (q_ > 0) {
+    w_.r.head(q_) = d.head(q_);
+    w_.R.topLeftCorner(q_, q_).template triangularView<Eigen::Upper>().solveInPlace(w_.r.head(q_));
+  }
+  const double d2 = d.tail(nf).squaredNorm();
+  const double dd = d.squaredNorm();
+  dependent_ = !(d2 > s_.dependence_tolerance * s_.dependence_tolerance * dd) || nf == 0;
+  return d2;
+}
+
+void GoldfarbIdnani::addToActiveSet(int id, int a, bool equality) {
+  // Rotate d(q..n-1) into d(q) with Givens rotations applied to the columns of J, so that
+  // J' n_new = [R_col; 0]; columns 0..q-1 of J are unchanged.
+  double* d = w_.d.data();
+  for (int j = n_ - 1; j > q_; --j) {
+    const double dj = d[j];
+    if (dj == 0.0) continue;
+    const double di = d[j - 1];
+    const double h = std::hypot(di, dj);
+    const double c = di / h;
+    const double s = dj / h;
+    d[j - 1] = h;
+    d[j] = 0.0;
+    double* a0 = w_.J.col(j - 1).data();
+    double* a1 = w_.J.col(j).data();
+    for (int i = 0; i < n_; ++i) {
+      const double t0 = a0[i];
+      const double t1 = a1[i];
+      a0[i] = c * t0 + s * t1;
+      a1[i] = c * t1 - s * t0;
+    }
+  }
+  w_.R.col(q_).head(q_ + 1) = w_.d.head(q_ + 1);
+  w_.active_id[q_] = id;
+  w_.active_sign[q_] = a;
+  w_.active_eq[q_] = equality ? 1 : 0;
+  w_.state[id] = equality ? qp_active::kEquality : (a > 0 ? qp_active::kLower : qp_active::kUpper);
+  ++q_;
+}
+
+void GoldfarbIdnani::dropFromActiveSet(int k) {
+  w_.state[w_.active_id[k]] = qp_active::kInactive;
+  // Remove column k of R and the entry k of the active set.
+  for (int j = k; j < q_ - 1; ++j) {
+    w_.R.col(j).head(j + 2) = w_.R.col(j + 1).head(j + 2);
+    w_.active_id[j] = w_.active_id[j + 1];
+    w_.active_sign[j] = w_.active_sign[j + 1];
+    w_.active_eq[j] = w_.active_eq[j + 1];
+    w_.u[j] = w_.u[j + 1];
+  }
+  // R is now upper Hessenberg from column k; restore triangularity with rotations of rows
+  // (j, j+1), applied as well to columns (j, j+1) of J.
+  for (int j = k; j < q_ - 1; ++j) {
+    const double a = w_.R(j, j);
+    const double b = w_.R(j + 1, j);
+    if (b == 0.0) continue;
+    const double h = std::hypot(a, b);
+    const double c = a / h;
+    const double s = b / h;
+    w_.R(j, j) = h;
+    w_.R(j + 1, j) = 0.0;
+    for (int col = j + 1; col < q_ - 1; ++col) {
+      const double t0 = w_.R(j, col);
+      const double t1 = w_.R(j + 1, col);
+      w_.R(j, col) = c * t0 + s * t1;
+      w_.R(j + 1, col) = c * t1 - s * t0;
+    }
+    double* a0 = w_.J.col(j).data();
+    double* a1 = w_.J.col(j + 1).data();
+    for (int i = 0; i < n_; ++i) {
+      const double t0 = a0[i];
+      const double t1 = a1[i];
+      a0[i] = c * t0 + s * t1;
+      a1[i] = c * t1 - s * t0;
+    }
+  }
+  --q_;
+}
+
+void GoldfarbIdnani::refineOnActiveSet() {
+  // x = J1 R^-T b_A - J2 J2' g and u = R^-1 (R^-T b_A + J1' g) (J'HJ = I).
+  auto J = w_.J.topLeftCorner(n_, n_);
+  auto jtg = w_.jtg.head(n_);
+  jtg.noalias() = J.transpose() * p_.g;
+  auto y = w_.y.head(n_);
+  for (int k = 0; k < q_; ++k) y[k] = rhs(w_.active_id[k], w_.active_sign[k]);
+  if (q_ > 0) {
+    w_.R.topLeftCorner(q_, q_).transpose().template triangularView<Eigen::Lower>().solveInPlace(
+        y.head(q_));
+  }
+  y.tail(n_ - q_) = -jtg.tail(n_ - q_);
+  w_.x.head(n_).noalias() = J * y;
+  if (q_ > 0) {
+    w_.u.head(q_) = y.head(q_) + jtg.head(q_);
+    w_.R.topLeftCorner(q_, q_).template triangularView<Eigen::Upper>().solveInPlace(w_.u.head(q_));
+  }
+}
+
+QpStatus GoldfarbIdnani::run(QpResult& result, bool warm_start) {
+  auto x = w_.x.head(n_);
+  auto z = w_.z.head(n_);
+  auto& state = w_.state;
+  const double tol = s_.tolerance;
+
+  if (!factorize()) {
+    x.setZero();
+    q_ = 0;
+    finish(result, QpStatus::NotConvex);
+    return QpStatus::NotConvex;
+  }
+  for (int j = 0; j < m_; ++j) {
+    const double nrm = p_.C.row(j).norm();
+    w_.row_scale[j] = nrm > 0.0 ? 1.0 / nrm : 0.0;
+  }
+  state.head(m_ + n_).setZero();
+
+  // Unconstrained minimum x = -J J' g.
+  w_.y.head(n_).noalias() = w_.J.topLeftCorner(n_, n_).transpose() * p_.g;
+  x.noalias() = -w_.J.topLeftCorner(n_, n_) * w_.y.head(n_);
+
+  // Equalities first: full steps onto each, keeping stationarity H x + g = N u.
+  for (int id = 0; id < m_ + n_; ++id) {
+    const double lo = id < m_ ? p_.lb[id] : p_.lx[id - m_];
+    const double hi = id < m_ ? p_.ub[id] : p_.ux[id - m_];
+    if (!(lo == hi)) continue;
+    const double d2 = directions(id, +1);
+    const double resid = rhs(id, +1) - rowValue(id, +1);
+    ++iterations_;
+    if (dependent_) {
+      if (std::abs(resid) <= tol) {
+        state[id] = kRedundantEquality;
+        continue;
+      }
+      finish(result, QpStatus::Infeasible);
+      return QpStatus::Infeasible;
+    }
+    const double t = resid / d2;
+    x.noalias() += t * z;
+    if (q_ > 0) w_.u.head(q_).noalias() -= t * w_.r.head(q_);
+    w_.u[q_] = t;
+    addToActiveSet(id, +1, true);
+  }
+
+  // Warm start: the previous inequality active set taken as equalities, then constraints with a
+  // negative multiplier dropped until the point is dual feasible.
+  if (warm_start && w_.prev_n == n_ && w_.prev_m == m_) {
+    for (int k = 0; k < w_.prev_q && q_ < n_; ++k) {
+      const int id = w_.prev_id[k];
+      const int a = w_.prev_sign[k];
+      if (state[id] != qp_active::kInactive) continue;
+      if (!finite(rhs(id, a))) continue;
+      const double d2 = directions(id, a);
+      if (dependent_) continue;
+      const double t = (rhs(id, a) - rowValue(id, a)) / d2;
+      x.noalias() += t * z;
+      if (q_ > 0) w_.u.head(q_).noalias() -= t * w_.r.head(q_);
+      w_.u[q_] = t;
+      addToActiveSet(id, a, false);
+      ++iterations_;
+    }
+    for (;;) {
+      int worst = -1;
+      double umin = 0.0;
+      for (int k = 0; k < q_; ++k) {
+        if (!w_.active_eq[k] && w_.u[k] < umin) {
+          umin = w_.u[k];
+          worst = k;
+        }
+      }
+      if (worst < 0) break;
+      dropFromActiveSet(worst);
+      ++iterations_;
+      refineOnActiveSet();
+    }
+  }
+
+  // Main loop of the dual method.
+  for (;;) {
+    // Step 1: the most violated constraint (violation scaled by the row norm for the choice).
+    if (m_ > 0) w_.cx.head(m_).noalias() = p_.C * x;
+    int p = -1;
+    int pa = 0;
+    double best = 0.0;
+    for (int j = 0; j < m_; ++j) {
+      if (state[j] != qp_active::kInactive) continue;
+      const double v_lo = p_.lb[j] - w_.cx[j];
+      const double v_hi = w_.cx[j] - p_.ub[j];
+      if (v_lo > tol && v_lo * w_.row_scale[j] > best) {
+        best = v_lo * w_.row_scale[j];
+        p = j;
+        pa = +1;
+      } else if (v_hi > tol && v_hi * w_.row_scale[j] > best) {
+        best = v_hi * w_.row_scale[j];
+        p = j;
+        pa = -1;
+      }
+    }
+    for (int i = 0; i < n_; ++i) {
+      if (state[m_ + i] != qp_active::kInactive) continue;
+      const double v_lo = p_.lx[i] - x[i];
+      const double v_hi = x[i] - p_.ux[i];
+      if (v_lo > tol && v_lo > best) {
+        best = v_lo;
+        p = m_ + i;
+        pa = +1;
+      } else if (v_hi > tol && v_hi > best) {
+        best = v_hi;
+        p = m_ + i;
+        pa = -1;
+      }
+    }
+    if (p < 0) break;  // primal feasible: optimal
+
+    // Step 2: move towards satisfying constraint p, dropping blocking constraints.
+    double slack = rowValue(p, pa) - rhs(p, pa);  // < 0 while violated
+    double u_p = 0.0;
+    for (;;) {
+      if (inequality_changes_ >= s_.max_iterations) {
+        finish(result, QpStatus::IterationLimit);
+        return QpStatus::IterationLimit;
+      }
+      ++inequality_changes_;
+      ++iterations_;
+      const double d2 = directions(p, pa);
+      // Partial step length t1: largest dual step keeping inequality multipliers >= 0.
+      double t1 = kInf;
+      int k_drop = -1;
+      for (int k = 0; k < q_; ++k) {
+        if (w_.active_eq[k]) continue;
+        const double rk = w_.r[k];
+        if (rk > 0.0) {
+          const double tk = w_.u[k] / rk;
+          if (tk < t1) {
+            t1 = tk;
+            k_drop = k;
+          }
+        }
+      }
+      // Full step length t2: primal step making constraint p active.
+      const double t2 = dependent_ ? kInf : -slack / d2;
+      if (t1 == kInf && t2 == kInf) {
+        finish(result, QpStatus::Infeasible);
+        return QpStatus::Infeasible;
+      }
+      if (t2 == kInf) {
+        // Dual step only: n_p depends on the active normals; drop the blocking one.
+        if (q_ > 0) w_.u.head(q_).noalias() -= t1 * w_.r.head(q_);
+        u_p += t1;
+        dropFromActiveSet(k_drop);
+        continue;
+      }
+      const double t = std::min(t1, t2);
+      x.noalias() += t * z;
+      slack += t * d2;
+      if (q_ > 0) w_.u.head(q_).noalias() -= t * w_.r.head(q_);
+      u_p += t;
+      if (t2 <= t1) {
+        w_.u[q_] = u_p;
+        addToActiveSet(p, pa, false);
+        break;
+      }
+      dropFromActiveSet(k_drop);
+    }
+  }
+
+  refineOnActiveSet();
+  finish(result, QpStatus::Optimal);
+  return QpStatus::Optimal;
+}
+
+void GoldfarbIdnani::finish(QpResult& result, QpStatus status) {
+  auto x = w_.x.head(n_);
+  if (!x.allFinite()) x.setZero();
+  result.status = status;
+  result.iterations = iterations_;
+  if (result.x.size() != n_) result.x.resize(n_);
+  if (result.y_bounds.size() != n_) result.y_bounds.resize(n_);
+  if (result.active_bounds.size() != n_) result.active_bounds.resize(n_);
+  if (result.y_constraints.size() != m_) result.y_constraints.resize(m_);
+  if (result.active_constraints.size() != m_) result.active_constraints.resize(m_);
+  result.x = x;
+  result.y_constraints.setZero();
+  result.y_bounds.setZero();
+  result.active_constraints.setZero();
+  result.active_bounds.setZero();
+
+  // Multipliers: y = -a u (a = +1 lower/equality, -1 upper), only for an optimal active set.
+  const bool has_duals = status == QpStatus::Optimal || status == QpStatus::IterationLimit;
+  for (int k = 0; k < q_; ++k) {
+    const int id = w_.active_id[k];
+    const int a = w_.active_sign[k];
+    const double y = has_duals && std::isfinite(w_.u[k]) ? -a * w_.u[k] : 0.0;
+    const int flag = w_.active_eq[k] ? qp_active::kEquality : (a > 0 ? qp_active::kLower : qp_active::kUpper);
+    if (id < m_) {
+      result.y_constraints[id] = y;
+      result.active_constraints[id] = flag;
+    } else {
+      result.y_bounds[id - m_] = y;
+      result.active_bounds[id - m_] = flag;
+    }
+  }
+  for (int id = 0; id < m_ + n_; ++id) {
+    if (w_.state[id] != kRedundantEquality) continue;
+    if (id < m_) {
+      result.active_constraints[id] = qp_active::kEquality;
+    } else {
+      result.active_bounds[id - m_] = qp_active::kEquality;
+    }
+  }
+
+  // Objective, stationarity residual and primal violation.
+  auto hx = w_.hx.head(n_);
+  hx.noalias() = p_.H * x;
+  result.objective = 0.5 * x.dot(hx) + p_.g.dot(x);
+  hx += p_.g;
+  hx += result.y_bounds;
+  double viol = 0.0;
+  if (m_ > 0) {
+    hx.noalias() += p_.C.transpose() * result.y_constraints;
+    w_.cx.head(m_).noalias() = p_.C * x;
+    for (int j = 0; j < m_; ++j) {
+      viol = std::max(viol, std::max(p_.lb[j] - w_.cx[j], w_.cx[j] - p_.ub[j]));
+    }
+  }
+  for (int i = 0; i < n_; ++i) viol = std::max(viol, std::max(p_.lx[i] - x[i], x[i] - p_.ux[i]));
+  result.kkt_residual = n_ > 0 ? hx.cwiseAbs().maxCoeff() : 0.0;
+  result.primal_residual = viol;
+  if (!std::isfinite(result.objective)) result.objective = kInf;
+  if (!std::isfinite(result.kkt_residual)) result.kkt_residual = kInf;
+
+  // Keep the active set for the next warm start.
+  if (status == QpStatus::Optimal || status == QpStatus::IterationLimit) {
+    int count = 0;
+    for (int k = 0; k < q_; ++k) {
+      if (w_.active_eq[k]) continue;
+      w_.prev_id[count] = w_.active_id[k];
+      w_.prev_sign[count] = w_.active_sign[k];
+      ++count;
+    }
+    w_.prev_q = count;
+    w_.prev_n = n_;
+    w_.prev_m = m_;
+  } else {
+    w_.prev_q = 0;
+  }
+}
+
+// Sizes, finiteness and lb <= ub; false for an invalid problem.
+bool validProblem(const QpProblemRef& p, int nmax, int mmax) {
+  const Eigen::Index n = p.g.size();
+  const Eigen::Index m = p.C.rows();
+  if (n < 1 || n > nmax || m > mmax) return false;
+  if (p.H.rows() != n || p.H.cols() != n || (m > 0 && p.C.cols() != n)) return false;
+  if (p.lb.size() != m || p.ub.size() != m || p.lx.size() != n || p.ux.size() != n) return false;
+  if (!p.H.allFinite() || !p.g.allFinite() || !p.C.allFinite()) return false;
+  for (Eigen::Index j = 0; j < m; ++j) {
+    if (std::isnan(p.lb[j]) || std::isnan(p.ub[j]) || p.lb[j] > p.ub[j]) return false;
+    if (p.lb[j] == kInf || p.ub[j] == -kInf) return false;
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (std::isnan(p.lx[i]) || std::isnan(p.ux[i]) || p.lx[i] > p.ux[i]) return false;
+    if (p.lx[i] == kInf || p.ux[i] == -kInf) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+ActiveSetQpSolver::ActiveSetQpSolver(int max_variables, int max_constraints, QpSettings settings)
+    : settings_(settings) {
+  if (max_variables < 1 || max_constraints < 0) {
+    throw Error("ActiveSetQpSolver: max_variables must be >= 1 and max_constraints >= 0, got " +
+                std::to_string(max_variables) + " and " + std::to_string(max_constraints));
+  }
+  if (!(settings.tolerance > 0.0) || settings.max_iterations < 1 ||
+      !(settings.dependence_tolerance > 0.0) || !(settings.infinity > 0.0)) {
+    throw Error("ActiveSetQpSolver: QpSettings tolerance, dependence_tolerance and infinity must "
+                "be > 0 and max_iterations >= 1");
+  }
+  ws_ = std::make_unique<Workspace>(max_variables, max_constraints);
+}
+
+ActiveSetQpSolver::~ActiveSetQpSolver() = default;
+
+int ActiveSetQpSolver::maxVariables() const { return static_cast<int>(ws_->x.size()); }
+int ActiveSetQpSolver::maxConstraints() const { return static_cast<int>(ws_->cx.size()); }
+
+QpStatus ActiveSetQpSolver::solve(const QpProblemRef& problem, QpResult& result, bool warm_start) {
+  if (!validProblem(problem, maxVariables(), maxConstraints())) {
+    result.status = QpStatus::InvalidInput;
+    result.iterations = 0;
+    if (result.x.size() == problem.g.size()) result.x.setZero();
+    ws_->prev_q = 0;
+    return QpStatus::InvalidInput;
+  }
+  GoldfarbIdnani gi(problem, settings_, *ws_);
+  return gi.run(result, warm_start);
+}
+
+}  // namespace walk
