@@ -1,0 +1,314 @@
+#include "walk/core/config/config_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "config_tree.hpp"
+#include "walk/core/error.hpp"
+
+namespace walk {
+
+using detail::ConfigAccess;
+using detail::ConfigEntry;
+using detail::ConfigTree;
+using detail::ConfigValue;
+
+namespace {
+
+constexpr int kMaxDepth = 200;
+
+std::string position(const std::string& source, const YAML::Mark& mark) {
+  if (mark.is_null() || mark.line < 0) return source;
+  return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+std::string joinPath(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+// Which scalars are strings whatever their text (quoted, block, or tagged !!str).
+bool isStringTag(const std::string& tag) {
+  return tag == "!" || tag == "tag:yaml.org,2002:str";
+}
+
+bool isPlainTag(const std::string& tag) {
+  return tag.empty() || tag == "?" || tag == "tag:yaml.org,2002:int" ||
+         tag == "tag:yaml.org,2002:float" || tag == "tag:yaml.org,2002:bool" ||
+         tag == "tag:yaml.org,2002:null";
+}
+
+struct Converter {
+  const std::string& source_name;
+  int source;
+
+  std::unique_ptr<ConfigValue> convert(const YAML::Node& n, const std::string& path,
+                                       const YAML::Mark& fallback, int depth) const {
+    auto v = std::make_unique<ConfigValue>();
+    v->source = source;
+    YAML::Mark mark = n.Mark();
+    if (mark.is_null() || mark.line < 0) mark = fallback;
+    if (!mark.is_null() && mark.line >= 0) {
+      v->line = mark.line;
+      v->column = mark.column;
+    }
+    const std::string where = position(source_name, mark);
+    if (depth > kMaxDepth) {
+      throw Error(where + ": key '" + path + "': nested deeper than " +
+                  std::to_string(kMaxDepth) + " levels (a recursive alias?)");
+    }
+    switch (n.Type()) {
+      case YAML::NodeType::Undefined:
+      case YAML::NodeType::Null:
+        v->kind = ConfigNode::Kind::Null;
+        break;
+      case YAML::NodeType::Scalar: {
+        v->kind = ConfigNode::Kind::Scalar;
+        v->scalar = n.Scalar();
+        const std::string& tag = n.Tag();
+        if (isStringTag(tag)) {
+          v->quoted = true;
+        } else if (!isPlainTag(tag)) {
+          throw Error(where + ": key '" + path + "': unsupported YAML tag '" + tag + "'");
+        }
+        break;
+      }
+      case YAML::NodeType::Sequence: {
+        v->kind = ConfigNode::Kind::Sequence;
+        std::size_t i = 0;
+        for (const YAML::Node& item : n) {
+          v->items.push_back(
+              convert(item, path + "[" + std::to_string(i) + "]", mark, depth + 1));
+          ++i;
+        }
+        break;
+      }
+      case YAML::NodeType::Map: {
+        v->kind = ConfigNode::Kind::Map;
+        for (auto it = n.begin(); it != n.end(); ++it) {
+          const YAML::Node& key = it->first;
+          const YAML::Mark key_mark = key.Mark().is_null() ? mark : key.Mark();
+          if (!key.IsScalar()) {
+            throw Error(position(source_name, key_mark) + ": key '" + path +
+                        "': map keys must be plain strings, got a " +
+                        (key.IsSequence() ? "list" : key.IsMap() ? "map" : "null") + " key");
+          }
+          const std::string name = key.Scalar();
+          const std::string child_path = joinPath(path, name);
+          if (const ConfigEntry* first = v->find(name)) {
+            throw Error(position(source_name, key_mark) + ": duplicate key '" + child_path +
+                        "' (first given at line " + std::to_string(first->line + 1) + ")");
+          }
+          ConfigEntry e;
+          e.key = name;
+          e.line = key_mark.is_null() ? -1 : key_mark.line;
+          e.column = key_mark.is_null() ? -1 : key_mark.column;
+          e.value = convert(it->second, child_path, key_mark, depth + 1);
+          v->entries.push_back(std::move(e));
+        }
+        break;
+      }
+    }
+    return v;
+  }
+};
+
+// Parses one YAML document; `what` prefixes errors ("file.yaml" or the override).
+std::unique_ptr<ConfigValue> parseDocument(const std::string& text, const std::string& what,
+                                           int source, const std::string& path_prefix) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw Error(position(what, e.mark) + ": malformed YAML: " + e.msg);
+  }
+  if (docs.size() > 1) {
+    throw Error(what + ": expected one YAML document, found " + std::to_string(docs.size()));
+  }
+  if (docs.empty()) {
+    auto v = std::make_unique<ConfigValue>();
+    v->source = source;
+    return v;
+  }
+  const Converter converter{what, source};
+  return converter.convert(docs.front(), path_prefix, YAML::Mark::null_mark(), 0);
+}
+
+void forgetPositions(ConfigValue& v) {
+  v.line = v.column = -1;
+  for (auto& e : v.entries) {
+    e.line = e.column = -1;
+    forgetPositions(*e.value);
+  }
+  for (auto& i : v.items) forgetPositions(*i);
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t");
+  return s.substr(b, e - b + 1);
+}
+
+// One step of an override key path: a map key or a list index.
+struct PathToken {
+  bool is_index = false;
+  std::string key;
+  std::size_t index = 0;
+};
+
+std::vector<PathToken> parseKeyPath(const std::string& path, const std::string& what) {
+  std::vector<PathToken> tokens;
+  std::size_t i = 0;
+  auto bad = [&](const std::string& why) -> Error {
+    return Error(what + ": bad key path '" + path + "': " + why);
+  };
+  if (path.empty()) throw bad("empty");
+  while (i <= path.size()) {
+    // A key up to '.', '[' or the end.
+    std::size_t j = i;
+    while (j < path.size() && path[j] != '.' && path[j] != '[' && path[j] != ']') ++j;
+    if (j == i) throw bad("empty key at position " + std::to_string(i + 1));
+    PathToken key;
+    key.key = path.substr(i, j - i);
+    tokens.push_back(key);
+    i = j;
+    // Any number of [index] suffixes.
+    while (i < path.size() && path[i] == '[') {
+      const std::size_t close = path.find(']', i);
+      if (close == std::string::npos) throw bad("missing ']'");
+      const std::string digits = path.substr(i + 1, close - i - 1);
+      if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) {
+        throw bad("list index '" + digits + "' is not a non-negative integer");
+      }
+      PathToken index;
+      index.is_index = true;
+      index.index = std::stoul(digits);
+      tokens.push_back(index);
+      i = close + 1;
+    }
+    if (i == path.size()) break;
+    if (path[i] != '.') throw bad("unexpected '" + std::string(1, path[i]) + "'");
+    ++i;
+  }
+  return tokens;
+}
+
+std::string kindWords(const ConfigValue& v) {
+  switch (v.kind) {
+    case ConfigNode::Kind::Null:
+      return "empty";
+    case ConfigNode::Kind::Scalar:
+      return "a scalar ('" + v.scalar + "')";
+    case ConfigNode::Kind::Sequence:
+      return "a list";
+    case ConfigNode::Kind::Map:
+      return "a map";
+  }
+  return "?";
+}
+
+}  // namespace
+
+ConfigFile ConfigFile::parse(const std::string& text, const std::string& source_name) {
+  ConfigFile file;
+  file.tree_ = std::make_shared<ConfigTree>();
+  file.tree_->sources.push_back(source_name);
+  file.tree_->root = parseDocument(text, source_name, 0, "");
+  return file;
+}
+
+ConfigFile ConfigFile::load(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw Error("cannot read configuration file '" + path + "': it is a directory");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const int err = errno;
+    throw Error("cannot open configuration file '" + path + "': " +
+                (err != 0 ? std::strerror(err) : "unknown error"));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw Error("cannot read configuration file '" + path + "'");
+  return parse(text.str(), path);
+}
+
+ConfigNode ConfigFile::root() const { return ConfigAccess::make(tree_, tree_->root.get(), ""); }
+
+const std::string& ConfigFile::source() const { return tree_->sources.front(); }
+
+void ConfigFile::applyOverride(const std::string& assignment) {
+  const std::string what = "command-line override '" + assignment + "'";
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos) throw Error(what + ": expected key.path=value");
+  const std::string key_path = trim(assignment.substr(0, eq));
+  const std::string text = trim(assignment.substr(eq + 1));
+  const std::vector<PathToken> tokens = parseKeyPath(key_path, what);
+  if (text.empty()) throw Error(what + ": empty value for '" + key_path + "'");
+
+  const int source = static_cast<int>(tree_->sources.size());
+  std::unique_ptr<ConfigValue> value = parseDocument(text, what, source, key_path);
+  forgetPositions(*value);
+  tree_->sources.push_back(what);
+
+  ConfigValue* cur = tree_->root.get();
+  std::string path;
+  for (std::size_t k = 0; k < tokens.size(); ++k) {
+    const PathToken& t = tokens[k];
+    const bool last = k + 1 == tokens.size();
+    std::unique_ptr<ConfigValue>* slot = nullptr;
+    if (!t.is_index) {
+      if (cur->kind == ConfigNode::Kind::Null) cur->kind = ConfigNode::Kind::Map;
+      if (cur->kind != ConfigNode::Kind::Map) {
+        throw Error(what + ": cannot set '" + key_path + "': " +
+                    (path.empty() ? std::string("the document root") : "'" + path + "'") +
+                    " is " + kindWords(*cur) + ", not a map");
+      }
+      ConfigEntry* e = cur->find(t.key);
+      if (e == nullptr) {
+        ConfigEntry created;
+        created.key = t.key;
+        created.value = std::make_unique<ConfigValue>();
+        created.value->source = source;
+        cur->entries.push_back(std::move(created));
+        e = &cur->entries.back();
+      }
+      if (last) e->line = e->column = -1;
+      slot = &e->value;
+      path = joinPath(path, t.key);
+    } else {
+      if (cur->kind != ConfigNode::Kind::Sequence) {
+        throw Error(what + ": cannot set '" + key_path + "': '" + path + "' is " +
+                    kindWords(*cur) + ", not a list");
+      }
+      if (t.index >= cur->items.size()) {
+        throw Error(what + ": cannot set '" + key_path + "': index " + std::to_string(t.index) +
+                    " out of range, '" + path + "' has " + std::to_string(cur->items.size()) +
+                    " elements");
+      }
+      slot = &cur->items[t.index];
+      path.append("[").append(std::to_string(t.index)).append("]");
+    }
+    if (last) {
+      tree_->retired.push_back(std::move(*slot));
+      *slot = std::move(value);
+    }
+    cur = slot->get();
+  }
+}
+
+void ConfigFile::applyOverrides(const std::vector<std::string>& assignments) {
+  for (const auto& a : assignments) applyOverride(a);
+}
+
+void ConfigFile::finish() const { root().finish(); }
+
+std::string ConfigFile::toYaml() const { return detail::emitYaml(*tree_->root); }
+
+}  // namespace walk
