@@ -15,12 +15,17 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <numbers>
+#include <random>
 #include <regex>
 #include <sstream>
 #include <string>
 #include <urdf_parser/urdf_parser.h>
 #include <vector>
 
+#include "walk/core/robot/kinematics.hpp"
+#include "walk/core/robot/robot_data.hpp"
+#include "walk/core/robot/robot_model.hpp"
 #include "walk/models/robots.hpp"
 
 namespace {
@@ -656,6 +661,82 @@ TEST_F(QuadrupedUrdf, NominalStancePutsFeetOnTheGroundBelowTheHips) {
   const Vector3d com = centreOfMass(*model, poses);
   EXPECT_LT(std::abs(com.x()), 0.05);  // well inside the support rectangle (+-0.19)
   EXPECT_NEAR(com.y(), 0.0, 1e-9);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Cross-check with walk's own RobotModel (urdfdom -> KDL -> flat tree): the same joints, legs,
+// masses, frame poses and CoM as the independent computation above.
+// ---------------------------------------------------------------------------------------------
+
+void expectRobotModelAgrees(const std::string& path, const std::vector<std::string>& joints,
+                            const std::vector<std::string>& feet, const Eigen::VectorXd& stance,
+                            double base_height) {
+  const urdf::ModelInterfaceSharedPtr urdf_model = load(path);
+  ASSERT_TRUE(urdf_model);
+  const walk::RobotModel model = walk::RobotModel::fromUrdfFile(path);
+  EXPECT_EQ(model.jointNames(), joints);
+  EXPECT_NEAR(model.totalMass(), totalMass(*urdf_model), 1e-12);
+  ASSERT_EQ(model.legs().size(), feet.size());
+  const int per_leg = static_cast<int>(joints.size() / feet.size());
+  for (std::size_t i = 0; i < feet.size(); ++i) {
+    SCOPED_TRACE(feet[i]);
+    EXPECT_EQ(model.legs()[i].foot_frame, feet[i]);
+    std::vector<int> expected(static_cast<std::size_t>(per_leg));
+    for (int k = 0; k < per_leg; ++k) {
+      expected[static_cast<std::size_t>(k)] = static_cast<int>(i) * per_leg + k;
+    }
+    EXPECT_EQ(model.legs()[i].joints, expected);
+  }
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const auto limits = joint(*urdf_model, joints[j])->limits;
+    EXPECT_DOUBLE_EQ(model.jointLimits()[j].lower, limits->lower) << joints[j];
+    EXPECT_DOUBLE_EQ(model.jointLimits()[j].upper, limits->upper) << joints[j];
+    EXPECT_DOUBLE_EQ(model.jointLimits()[j].effort, limits->effort) << joints[j];
+  }
+
+  walk::RobotData data(model);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int trial = 0; trial < 4; ++trial) {
+    // Trial 0: the nominal stance; then random base poses and joint angles within the limits.
+    Isometry3d base = Isometry3d::Identity();
+    Eigen::VectorXd q = stance;
+    if (trial == 0) {
+      base.translation().z() = base_height;
+    } else {
+      base.linear() = Eigen::AngleAxisd(std::numbers::pi * unit(rng), Vector3d(unit(rng), unit(rng), unit(rng))
+                                                              .normalized())
+                          .toRotationMatrix();
+      base.translation() = Vector3d(unit(rng), unit(rng), unit(rng));
+      for (std::size_t j = 0; j < joints.size(); ++j) {
+        const auto& l = model.jointLimits()[j];
+        q(static_cast<Eigen::Index>(j)) =
+            l.lower + 0.5 * (unit(rng) + 1.0) * (l.upper - l.lower);
+      }
+    }
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const auto poses = linkPoses(*urdf_model, base, byName(joints, q));
+    walk::forwardKinematics(model, data, base, q);
+    for (const auto& [name, pose] : poses) {
+      const Isometry3d walk_pose = walk::framePose(model, data, model.frameIndex(name));
+      EXPECT_LT((walk_pose.translation() - pose.translation()).norm(), 1e-12) << name;
+      EXPECT_LT((walk_pose.linear() - pose.linear()).norm(), 1e-12) << name;
+    }
+    EXPECT_LT((walk::centerOfMass(model, data) - centreOfMass(*urdf_model, poses)).norm(), 1e-12);
+  }
+}
+
+TEST(RobotModelCrossCheck, Biped) {
+  expectRobotModelAgrees(walk::robots::bipedUrdfPath(), kBipedJoints, {"r_sole", "l_sole"},
+                         walk::robots::bipedNominalStance(),
+                         walk::robots::bipedNominalBaseHeight());
+}
+
+TEST(RobotModelCrossCheck, Quadruped) {
+  expectRobotModelAgrees(walk::robots::quadrupedUrdfPath(), kQuadrupedJoints,
+                         {"FR_foot", "FL_foot", "HR_foot", "HL_foot"},
+                         walk::robots::quadrupedNominalStance(),
+                         walk::robots::quadrupedNominalBaseHeight());
 }
 
 }  // namespace
