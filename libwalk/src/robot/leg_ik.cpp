@@ -1,0 +1,152 @@
+#include "walk/core/robot/leg_ik.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+#include "walk/core/robot/kinematics.hpp"
+
+namespace walk {
+namespace {
+constexpr int kMaxLegJoints = 12;
+using LegJacobian = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, kMaxLegJoints>;
+using LegVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxLegJoints, 1>;
+using TaskMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+using TaskVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+
+// Rotation vector of R (axis * angle), robust at small angles.
+Eigen::Vector3d rotationVector(const Eigen::Matrix3d& R) {
+  const Eigen::AngleAxisd aa(R);
+  return aa.axis() * aa.angle();
+}
+}  // namespace
+
+LegIk::LegIk(const RobotModel& model, int leg, IkSettings settings)
+    : model_(model),
+      leg_(leg),
+      settings_(settings),
+      rows_(model.legs().at(static_cast<std::size_t>(leg)).joints.size() >= 6 ? 6 : 3),
+      data_(model),
+      q_(model.nq()),
+      best_(model.nq()),
+      lower_(model.lowerPositionLimits()),
+      upper_(model.upperPositionLimits()) {
+  for (Eigen::Index j = 0; j < lower_.size(); ++j) {
+    if (!std::isfinite(lower_(j)) || !std::isfinite(upper_(j))) {
+      lower_(j) = -M_PI;
+      upper_(j) = M_PI;
+    }
+  }
+}
+
+void LegIk::error(const Eigen::Isometry3d& target, Eigen::Matrix<double, 6, 1>& e) const {
+  const Eigen::Isometry3d foot =
+      framePose(model_, data_, model_.legs()[static_cast<std::size_t>(leg_)].foot);
+  e.head<3>() = target.translation() - foot.translation();
+  e.tail<3>() = rows_ == 6 ? rotationVector(target.linear() * foot.linear().transpose())
+                           : Eigen::Vector3d::Zero();
+}
+
+IkResult LegIk::run(const Eigen::Isometry3d& base, const Eigen::Isometry3d& target) {
+  const Leg& leg = model_.legs()[static_cast<std::size_t>(leg_)];
+  const auto k = static_cast<Eigen::Index>(leg.joints.size());
+  const int offset = model_.baseDofs();
+  LegJacobian j_leg(rows_, k);
+  TaskMatrix jjt(rows_, rows_);
+  TaskVector rhs(rows_);
+  LegVector dq(k);
+  Eigen::Matrix<double, 6, 1> e;
+  IkResult result;
+  for (int it = 0; it <= settings_.max_iterations; ++it) {
+    forwardKinematics(model_, data_, base, q_);
+    error(target, e);
+    result.position_error = e.head<3>().norm();
+    result.orientation_error = e.tail<3>().norm();
+    result.iterations = it;
+    if (result.position_error <= settings_.position_tolerance &&
+        result.orientation_error <= settings_.orientation_tolerance) {
+      result.status = IkStatus::Converged;
+      return result;
+    }
+    if (it == settings_.max_iterations) {
+      break;
+    }
+    frameJacobian(model_, data_, leg.foot, data_.jacobian);
+    for (Eigen::Index c = 0; c < k; ++c) {
+      j_leg.col(c) = data_.jacobian.col(offset + leg.joints[static_cast<std::size_t>(c)]).head(rows_);
+    }
+    // Damping grows with the error: Gauss-Newton near the solution, gradient-like far from it.
+    const double lambda = 1e-3 * e.squaredNorm() + 1e-14;
+    jjt.noalias() = j_leg * j_leg.transpose();
+    jjt.diagonal().array() += lambda;
+    rhs = e.head(rows_);
+    dq.noalias() = j_leg.transpose() * jjt.llt().solve(rhs);
+    const double step = dq.cwiseAbs().maxCoeff();
+    if (step > settings_.max_step) {
+      dq *= settings_.max_step / step;
+    }
+    for (Eigen::Index c = 0; c < k; ++c) {
+      q_(leg.joints[static_cast<std::size_t>(c)]) += dq(c);
+    }
+  }
+  result.status = IkStatus::Unreachable;
+  return result;
+}
+
+bool LegIk::withinLimits(const Eigen::VectorXd& q) const {
+  for (int j : model_.legs()[static_cast<std::size_t>(leg_)].joints) {
+    const JointLimits& limits = model_.jointLimits()[static_cast<std::size_t>(j)];
+    if (q(j) < limits.lower - 1e-9 || q(j) > limits.upper + 1e-9) {
+      return false;
+    }
+  }
+  return true;
+}
+
+IkResult LegIk::solve(const Eigen::Isometry3d& base, const Eigen::Isometry3d& foot_target,
+                      Eigen::Ref<Eigen::VectorXd> q) {
+  if (!q.allFinite() || !foot_target.matrix().allFinite() || !base.matrix().allFinite() ||
+      q.size() != model_.nq()) {
+    return IkResult{};
+  }
+  const Leg& leg = model_.legs()[static_cast<std::size_t>(leg_)];
+  q_ = q;
+  best_ = q;
+  IkResult best;
+  best.status = IkStatus::Unreachable;
+  best.position_error = std::numeric_limits<double>::infinity();
+  int iterations = 0;
+  for (int start = 0; start <= settings_.restarts; ++start) {
+    if (start == 1) {  // middle of the joint ranges
+      for (int j : leg.joints) q_(j) = 0.5 * (lower_(j) + upper_(j));
+    } else if (start > 1) {  // seeded pseudo-random configurations inside the ranges
+      for (int j : leg.joints) {
+        random_state_ = random_state_ * 1664525u + 1013904223u;
+        const double u = static_cast<double>(random_state_ >> 8) / static_cast<double>(1u << 24);
+        q_(j) = lower_(j) + u * (upper_(j) - lower_(j));
+      }
+    }
+    IkResult result = run(base, foot_target);
+    iterations += result.iterations;
+    result.within_limits = withinLimits(q_);
+    // Rank: converged inside the limits, then converged, then the smallest error.
+    const auto rank = [](const IkResult& r) {
+      return r.status == IkStatus::Converged ? (r.within_limits ? 0 : 1) : 2;
+    };
+    const double score = result.position_error + result.orientation_error;
+    if (rank(result) < rank(best) ||
+        (rank(result) == rank(best) && score < best.position_error + best.orientation_error)) {
+      best = result;
+      best_ = q_;
+    }
+    if (rank(best) == 0) {
+      break;
+    }
+  }
+  best.iterations = iterations;
+  for (int j : leg.joints) {
+    q(j) = best_(j);
+  }
+  return best;
+}
+
+}  // namespace walk

@@ -1,0 +1,17 @@
+#include "walk/core/robot/robot_data.hpp"
+
+namespace walk {
+
+RobotData::RobotData(const RobotModel& model)
+    : body_pose(model.bodies().size(), Eigen::Isometry3d::Identity()),
+      joint_axis(model.bodies().size(), Eigen::Vector3d::UnitZ()),
+      body_com(model.bodies().size(), Eigen::Vector3d::Zero()),
+      subtree_mass(model.bodies().size(), 0.0),
+      subtree_com(model.bodies().size(), Eigen::Vector3d::Zero()),
+      jacobian(6, model.nv()),
+      mass_matrix(model.nv(), model.nv()) {
+  jacobian.setZero();
+  mass_matrix.setZero();
+}
+
+}  // namespace walk
