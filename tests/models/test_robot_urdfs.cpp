@@ -5,6 +5,7 @@
 // joint origins with Eigen, independently of walk's RobotModel.
 
 #include <gtest/gtest.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -20,7 +21,6 @@
 #include <regex>
 #include <sstream>
 #include <string>
-#include <urdf_parser/urdf_parser.h>
 #include <vector>
 
 #include "walk/core/robot/kinematics.hpp"
@@ -59,8 +59,8 @@ std::vector<std::string> movableJointsInDocumentOrder(const std::string& path) {
   const std::regex name_attr(R"(\bname\s*=\s*"([^"]*)\")");
   const std::regex type_attr(R"(\btype\s*=\s*"([^"]*)\")");
   std::vector<std::string> names;
-  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), element); it != std::sregex_iterator();
-       ++it) {
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), element);
+       it != std::sregex_iterator(); ++it) {
     const std::string tag = it->str();
     std::smatch name, type;
     if (std::regex_search(tag, name, name_attr) && std::regex_search(tag, type, type_attr) &&
@@ -270,8 +270,8 @@ double lowestCollisionPoint(const urdf::ModelInterface& model,
       continue;
     }
     for (const urdf::CollisionSharedPtr& collision : link->collision_array) {
-      lowest = std::min(lowest, lowestPoint(*collision->geometry,
-                                            poses.at(name) * toEigen(collision->origin)));
+      lowest = std::min(
+          lowest, lowestPoint(*collision->geometry, poses.at(name) * toEigen(collision->origin)));
     }
   }
   return lowest;
@@ -320,9 +320,9 @@ void expectWithinLimits(const urdf::ModelInterface& model, const std::vector<std
 const std::vector<std::string> kBipedJoints = {
     "r_hip_yaw", "r_hip_roll", "r_hip_pitch", "r_knee", "r_ankle_pitch", "r_ankle_roll",
     "l_hip_yaw", "l_hip_roll", "l_hip_pitch", "l_knee", "l_ankle_pitch", "l_ankle_roll"};
-const std::vector<std::string> kQuadrupedJoints = {
-    "FR_abad", "FR_hip", "FR_knee", "FL_abad", "FL_hip", "FL_knee",
-    "HR_abad", "HR_hip", "HR_knee", "HL_abad", "HL_hip", "HL_knee"};
+const std::vector<std::string> kQuadrupedJoints = {"FR_abad", "FR_hip",  "FR_knee", "FL_abad",
+                                                   "FL_hip",  "FL_knee", "HR_abad", "HR_hip",
+                                                   "HR_knee", "HL_abad", "HL_hip",  "HL_knee"};
 
 // ---------------------------------------------------------------------------------------------
 // Biped
@@ -397,7 +397,8 @@ TEST_F(BipedUrdf, LegDimensionsAndIntersectingAxes) {
       EXPECT_NEAR(pointLineDistance(ankle_world, a, u), 0.0, 1e-12) << name;
     }
     // Thigh and shank lengths: hip centre -> knee axis -> ankle centre.
-    const Vector3d knee_world = zero.at(joint(*model, side + "_knee")->child_link_name).translation();
+    const Vector3d knee_world =
+        zero.at(joint(*model, side + "_knee")->child_link_name).translation();
     EXPECT_NEAR((knee_world - hip_world).norm(), kBipedThighLength, 1e-12);
     EXPECT_NEAR((ankle_world - knee_world).norm(), kBipedShankLength, 1e-12);
     EXPECT_NEAR(kBipedThighLength, 0.4, 1e-12);
@@ -411,8 +412,8 @@ TEST_F(BipedUrdf, LegDimensionsAndIntersectingAxes) {
     EXPECT_TRUE(model->getLink(side + "_sole")->child_joints.empty());
     const Isometry3d sole = zero.at(side + "_sole");
     EXPECT_TRUE(sole.linear().isApprox(Matrix3d::Identity(), 1e-12));
-    EXPECT_TRUE((sole.translation() - ankle_world)
-                    .isApprox(Vector3d(0, 0, -kBipedAnkleHeight), 1e-12));
+    EXPECT_TRUE(
+        (sole.translation() - ankle_world).isApprox(Vector3d(0, 0, -kBipedAnkleHeight), 1e-12));
   }
 }
 
@@ -437,8 +438,8 @@ TEST_F(BipedUrdf, SoleIsA19By95MmRectangleWithItsBottomAtTheSoleFrame) {
       hi = hi.cwiseMax(c);
     }
     EXPECT_TRUE(lo.isApprox(Vector3d(-kBipedSoleLength / 2, -kBipedSoleWidth / 2, lo.z()), 1e-12));
-    EXPECT_TRUE(hi.head<2>().isApprox(Eigen::Vector2d(kBipedSoleLength / 2, kBipedSoleWidth / 2),
-                                      1e-12));
+    EXPECT_TRUE(
+        hi.head<2>().isApprox(Eigen::Vector2d(kBipedSoleLength / 2, kBipedSoleWidth / 2), 1e-12));
     EXPECT_NEAR(lo.z(), 0.0, 1e-12);
   }
 }
@@ -446,9 +447,8 @@ TEST_F(BipedUrdf, SoleIsA19By95MmRectangleWithItsBottomAtTheSoleFrame) {
 TEST_F(BipedUrdf, InertiasArePhysical) { expectPhysicalInertias(*model); }
 
 TEST_F(BipedUrdf, GroundTouchingLinksHaveCollisionShapes) {
-  expectCollisionShapes(*model,
-                        {"pelvis", "torso", "r_thigh", "l_thigh", "r_shank", "l_shank", "r_sole",
-                         "l_sole"});
+  expectCollisionShapes(
+      *model, {"pelvis", "torso", "r_thigh", "l_thigh", "r_shank", "l_shank", "r_sole", "l_sole"});
 }
 
 TEST_F(BipedUrdf, JointLimitsAndMirrorSymmetry) {
@@ -528,8 +528,8 @@ struct LegSide {
   double sx;  // +1 front, -1 hind
   double sy;  // +1 left, -1 right
 };
-const std::array<LegSide, 4> kLegs = {
-    LegSide{"FR", 1, -1}, LegSide{"FL", 1, 1}, LegSide{"HR", -1, -1}, LegSide{"HL", -1, 1}};
+const std::array<LegSide, 4> kLegs = {LegSide{"FR", 1, -1}, LegSide{"FL", 1, 1},
+                                      LegSide{"HR", -1, -1}, LegSide{"HL", -1, 1}};
 
 TEST_F(QuadrupedUrdf, HelperPathFindsTheShippedFile) {
   const std::string path = walk::robots::quadrupedUrdfPath();
@@ -704,14 +704,13 @@ void expectRobotModelAgrees(const std::string& path, const std::vector<std::stri
     if (trial == 0) {
       base.translation().z() = base_height;
     } else {
-      base.linear() = Eigen::AngleAxisd(std::numbers::pi * unit(rng), Vector3d(unit(rng), unit(rng), unit(rng))
-                                                              .normalized())
+      base.linear() = Eigen::AngleAxisd(std::numbers::pi * unit(rng),
+                                        Vector3d(unit(rng), unit(rng), unit(rng)).normalized())
                           .toRotationMatrix();
       base.translation() = Vector3d(unit(rng), unit(rng), unit(rng));
       for (std::size_t j = 0; j < joints.size(); ++j) {
         const auto& l = model.jointLimits()[j];
-        q(static_cast<Eigen::Index>(j)) =
-            l.lower + 0.5 * (unit(rng) + 1.0) * (l.upper - l.lower);
+        q(static_cast<Eigen::Index>(j)) = l.lower + 0.5 * (unit(rng) + 1.0) * (l.upper - l.lower);
       }
     }
     SCOPED_TRACE("trial " + std::to_string(trial));
