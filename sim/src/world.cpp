@@ -214,6 +214,8 @@ void World::step() {
   detail::ensureOdeThread();
   const std::int64_t messages_before = detail::odeMessageCount();
 
+  for (StepHook* hook : m.hooks) hook->beforeStep();
+
   // Contacts for this step.
   m.feedback_used = 0;
   dSpaceCollide(m.dynamic_space, &m, &Impl::nearCallback);
@@ -250,6 +252,7 @@ void World::step() {
   }
   dJointGroupEmpty(m.contact_group);
   ++m.steps;
+  for (StepHook* hook : m.hooks) hook->afterStep();
   m.messages += detail::odeMessageCount() - messages_before;
 }
 

@@ -30,6 +30,15 @@ struct FeedbackRecord {
   BodySensor* sensor2 = nullptr;  ///< sensor of the contact's body 2 (or null)
 };
 
+/// Something that acts before and reads back after every step (a Robot).
+struct StepHook {
+  virtual ~StepHook() = default;
+  /// Adds this step's forces (called before collision detection). Never throws.
+  virtual void beforeStep() = 0;
+  /// Reads the new state and the contact wrenches. Never throws.
+  virtual void afterStep() = 0;
+};
+
 struct World::Impl {
   WorldConfig config;
   dWorldID world = nullptr;
@@ -52,6 +61,8 @@ struct World::Impl {
   std::deque<BodySensor> sensors;  ///< stable addresses (dBodySetData points here)
   std::vector<dBodyID> free_bodies;
   std::vector<BodySensor*> free_sensors;
+
+  std::vector<StepHook*> hooks;  ///< robots of this world, in creation order
 
   std::int64_t steps = 0;
   std::int64_t messages = 0;

@@ -1,0 +1,251 @@
+// Robot from URDF: pendulum physics, merging of fixed links, joint order, actuation, and the
+// ODE robot's mass and CoM against walk::RobotModel.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "sim/sim_test_support.hpp"
+#include "support/random_urdf.hpp"
+#include "walk/core/data_path.hpp"
+#include "walk/core/error.hpp"
+#include "walk/core/robot/kinematics.hpp"
+#include "walk/core/robot/robot_data.hpp"
+#include "walk/core/robot/robot_model.hpp"
+#include "walk/sim/robot.hpp"
+#include "walk/sim/world.hpp"
+
+namespace {
+
+using walk::sim::Robot;
+using walk::sim::RobotConfig;
+using walk::sim::World;
+using walk::sim::WorldConfig;
+
+constexpr double kG = 9.81;
+
+RobotConfig pendulumConfig(const std::string& xml, double q0) {
+  RobotConfig rc;
+  rc.urdf_xml = xml;
+  rc.base = walk::BaseType::Fixed;
+  rc.base_pose.translation() = Eigen::Vector3d(0, 0, 2.0);  // far above the ground
+  rc.q = Eigen::VectorXd::Constant(1, q0);
+  return rc;
+}
+
+// Upward zero crossings of q, linearly interpolated [s].
+std::vector<double> upwardCrossings(World& world, Robot& robot, double duration) {
+  std::vector<double> t;
+  double prev = robot.jointPositions()[0];
+  const int steps = static_cast<int>(std::lround(duration / world.timeStep()));
+  for (int k = 0; k < steps; ++k) {
+    world.step();
+    const double q = robot.jointPositions()[0];
+    if (prev < 0.0 && q >= 0.0) {
+      t.push_back(world.time() - world.timeStep() * q / (q - prev));
+    }
+    prev = q;
+  }
+  return t;
+}
+
+TEST(Robot, PendulumPeriodMatchesSmallAngleTheory) {
+  const double m = 2.0, l = 0.5, ic = 0.01;
+  const double period = 2.0 * M_PI * std::sqrt((ic + m * l * l) / (m * kG * l));
+  for (double h : {1e-3, 5e-4}) {
+    WorldConfig wc;
+    wc.time_step = h;
+    World world(wc);
+    Robot robot(world, pendulumConfig(walk::sim::test::pendulumUrdf(m, l, ic), 0.02));
+    const auto t = upwardCrossings(world, robot, 3.5 * period);
+    ASSERT_GE(t.size(), 3u);
+    const double measured = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+    EXPECT_NEAR(measured, period, 0.005 * period) << "h = " << h;
+  }
+}
+
+// Largest relative energy error of a frictionless pendulum swinging from 1 rad over 3 s.
+double energyDrift(double h) {
+  const double m = 2.0, l = 0.5, ic = 0.01;
+  WorldConfig wc;
+  wc.time_step = h;
+  World world(wc);
+  Robot robot(world, pendulumConfig(walk::sim::test::pendulumUrdf(m, l, ic), 1.0));
+  const auto energy = [&] {
+    const double q = robot.jointPositions()[0], qd = robot.jointVelocities()[0];
+    return 0.5 * (ic + m * l * l) * qd * qd + m * kG * l * (1.0 - std::cos(q));
+  };
+  const double e0 = energy();
+  double worst = 0.0;
+  const int steps = static_cast<int>(std::lround(3.0 / h));
+  for (int k = 0; k < steps; ++k) {
+    world.step();
+    worst = std::max(worst, std::abs(energy() - e0) / e0);
+  }
+  return worst;
+}
+
+TEST(Robot, FrictionlessPendulumEnergyDriftShrinksWithStepSize) {
+  // Stated bound: relative energy error below 2 % at h = 1 ms over 3 s, and smaller for every
+  // halving of h (ODE's semi-implicit Euler has an O(h) energy error).
+  const double d1 = energyDrift(1e-3), d2 = energyDrift(5e-4), d4 = energyDrift(2.5e-4);
+  EXPECT_LT(d1, 0.02);
+  EXPECT_LT(d2, d1);
+  EXPECT_LT(d4, d2);
+  EXPECT_LT(d4, 0.7 * d1);
+}
+
+TEST(Robot, ServoHoldsAgainstGravityWithTheStaticTorque) {
+  const double m = 2.0, l = 0.5;
+  World world;
+  Robot robot(world, pendulumConfig(walk::sim::test::pendulumUrdf(m, l, 0.01, "revolute", 50.0),
+                                    0.4));
+  auto cmd = walk::sim::JointCommand::zero(Eigen::VectorXd::Constant(1, 0.4));
+  cmd.kp[0] = 2000.0;
+  cmd.kd[0] = 20.0;
+  ASSERT_TRUE(robot.setCommand(cmd));
+  for (int k = 0; k < 2000; ++k) world.step();
+  const double q = robot.jointPositions()[0];
+  // Gravity torque about +y on the bob at angle q is -m g l sin q; the servo balances it.
+  const double tau_g = m * kG * l * std::sin(q);
+  EXPECT_NEAR(robot.jointTorques()[0], tau_g, 0.01 * tau_g);
+  // Static deflection of the implicit PD: kp (q_ref - q) = m g l sin q.
+  EXPECT_NEAR(cmd.kp[0] * (0.4 - q), tau_g, 0.01 * tau_g);
+  EXPECT_NEAR(robot.jointVelocities()[0], 0.0, 1e-6);
+}
+
+TEST(Robot, TorqueSaturatesAtTheEffortLimit) {
+  const double m = 2.0, l = 0.5;
+  for (auto mode : {walk::sim::ActuatorMode::Servo, walk::sim::ActuatorMode::Torque}) {
+    World world;
+    RobotConfig rc = pendulumConfig(walk::sim::test::pendulumUrdf(m, l, 0.01, "continuous", 3.0),
+                                    0.0);
+    rc.actuation = mode;
+    Robot robot(world, rc);
+    auto cmd = walk::sim::JointCommand::zero(Eigen::VectorXd::Constant(1, 1.5));
+    cmd.kp[0] = 500.0;
+    cmd.kd[0] = 5.0;
+    robot.setCommand(cmd);
+    double max_tau = 0.0;
+    for (int k = 0; k < 1000; ++k) {
+      world.step();
+      max_tau = std::max(max_tau, std::abs(robot.jointTorques()[0]));
+    }
+    EXPECT_LE(max_tau, 3.0 + 1e-6);
+    EXPECT_GT(max_tau, 2.9);
+    // 3 N m cannot hold the 9.81 N m needed near 1.5 rad: the pendulum stays well short of it.
+    EXPECT_LT(robot.jointPositions()[0], 0.6);
+  }
+}
+
+TEST(Robot, JointOrderIsDocumentOrderAndFixedLinksMerge) {
+  const std::string xml = R"(<robot name='tree'>
+    <link name='a'><inertial><mass value='2'/><inertia ixx='1' iyy='1' izz='1' ixy='0' ixz='0' iyz='0'/></inertial></link>
+    <!-- <joint name='commented' type='revolute'/> -->
+    <joint name='z_first' type='revolute'><parent link='a'/><child link='b'/><axis xyz='1 0 0'/>
+      <limit lower='-1' upper='1' effort='5' velocity='1'/></joint>
+    <link name='b'><inertial><mass value='1'/><inertia ixx='0.1' iyy='0.1' izz='0.1' ixy='0' ixz='0' iyz='0'/></inertial>
+      <collision><geometry><capsule radius='0.05' length='0.2'/></geometry></collision></link>
+    <joint name='weld' type='fixed'><parent link='b'/><child link='c'/><origin xyz='0 0 -0.3'/></joint>
+    <link name='c'><inertial><mass value='0.5'/><inertia ixx='0.1' iyy='0.1' izz='0.1' ixy='0' ixz='0' iyz='0'/></inertial></link>
+    <joint name='a_second' type='prismatic'><parent link='a'/><child link='d'/><axis xyz='0 0 1'/>
+      <limit lower='-0.1' upper='0.1' effort='50' velocity='1'/></joint>
+    <link name='d'><inertial><mass value='0.25'/><inertia ixx='0.1' iyy='0.1' izz='0.1' ixy='0' ixz='0' iyz='0'/></inertial></link>
+    <transmission name='t'><joint name='z_first'/></transmission>
+  </robot>)";
+  World world;
+  RobotConfig rc;
+  rc.urdf_xml = xml;
+  rc.base_pose.translation() = Eigen::Vector3d(0, 0, 1);
+  Robot robot(world, rc);
+  ASSERT_EQ(robot.nq(), 2);
+  EXPECT_EQ(robot.jointNames()[0], "z_first");
+  EXPECT_EQ(robot.jointNames()[1], "a_second");
+  EXPECT_EQ(robot.bodyCount(), 3);  // a, b+c, d
+  EXPECT_DOUBLE_EQ(robot.totalMass(), 3.75);
+  EXPECT_EQ(robot.effortLimits()[0], 5.0);
+  // Link c sits 0.3 m below b (same body).
+  const Eigen::Vector3d pb = robot.linkPose(robot.linkIndex("b")).translation();
+  const Eigen::Vector3d pc = robot.linkPose(robot.linkIndex("c")).translation();
+  EXPECT_NEAR((pc - pb - Eigen::Vector3d(0, 0, -0.3)).norm(), 0.0, 1e-12);
+  EXPECT_THROW(robot.linkIndex("nope"), walk::Error);
+  // Prismatic joint reads back what setState put.
+  Eigen::VectorXd q(2);
+  q << 0.3, 0.05;
+  robot.setState(Eigen::Isometry3d(Eigen::Translation3d(0, 0, 1)), q);
+  EXPECT_NEAR(robot.jointPositions()[0], 0.3, 1e-12);
+  EXPECT_NEAR(robot.jointPositions()[1], 0.05, 1e-12);
+  EXPECT_NEAR(robot.linkPose(robot.linkIndex("d")).translation().z(), 1.05, 1e-12);
+}
+
+TEST(Robot, BadUrdfGivesErrorsNamingTheProblem) {
+  World world;
+  RobotConfig rc;
+  rc.urdf = "/nonexistent/robot.urdf";
+  try {
+    Robot r(world, rc);
+    FAIL();
+  } catch (const walk::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.urdf"), std::string::npos);
+  }
+  rc.urdf_xml = "<robot name='x'><link name='a'/></rob";
+  EXPECT_THROW(Robot(world, rc), walk::Error);
+  rc.urdf_xml = walk::sim::test::pendulumUrdf(1, 1, 0.1);
+  rc.feet = {"no_such_foot"};
+  EXPECT_THROW(Robot(world, rc), walk::Error);
+  rc.feet.clear();
+  rc.q = Eigen::VectorXd::Zero(3);
+  EXPECT_THROW(Robot(world, rc), walk::Error);
+}
+
+// Mass, CoM and link poses equal walk::RobotModel's at random configurations.
+void compareWithModel(const std::string& xml, const std::string& source, std::mt19937& rng,
+                      int trials) {
+  const walk::RobotModel model = walk::RobotModel::fromUrdfString(xml, source);
+  walk::RobotData data(model);
+  World world;
+  RobotConfig rc;
+  rc.urdf_xml = xml;
+  Robot robot(world, rc);
+  ASSERT_EQ(robot.nq(), model.nq()) << source;
+  for (int j = 0; j < model.nq(); ++j) EXPECT_EQ(robot.jointNames()[j], model.jointNames()[j]);
+  EXPECT_NEAR(robot.totalMass(), model.totalMass(), 1e-12 * model.totalMass()) << source;
+  for (int t = 0; t < trials; ++t) {
+    const Eigen::Isometry3d base = walk::test::randomPose(rng);
+    Eigen::VectorXd q = walk::test::randomConfiguration(rng, model.nq());
+    for (int j = 0; j < model.nq(); ++j) {
+      if (model.jointTypes()[j] == walk::JointType::Prismatic) q[j] *= 0.1;
+    }
+    robot.setState(base, q);
+    walk::forwardKinematics(model, data, base, q);
+    const Eigen::Vector3d c_model = walk::centerOfMass(model, data);
+    EXPECT_NEAR((robot.centerOfMass() - c_model).norm(), 0.0, 1e-9) << source;
+    for (const std::string& link : robot.linkNames()) {
+      const Eigen::Isometry3d a = robot.linkPose(robot.linkIndex(link));
+      const Eigen::Isometry3d b = walk::framePose(model, data, model.frameIndex(link));
+      EXPECT_NEAR((a.matrix() - b.matrix()).norm(), 0.0, 1e-9) << source << " " << link;
+    }
+  }
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Robot, MassAndComEqualTheRobotModelAtRandomConfigurations) {
+  std::mt19937 rng(7);
+  for (int r = 0; r < 4; ++r) {
+    compareWithModel(walk::test::randomUrdf(rng, 8, r % 2 == 0), "random" + std::to_string(r),
+                     rng, 5);
+  }
+  for (const char* robot : {"models/robots/biped.urdf", "models/robots/quadruped.urdf"}) {
+    compareWithModel(readFile(walk::dataPath(robot)), robot, rng, 5);
+  }
+}
+
+}  // namespace
