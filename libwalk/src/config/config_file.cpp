@@ -118,12 +118,19 @@ struct Converter {
 };
 
 // Parses one YAML document; `what` prefixes errors ("file.yaml" or the override).
+// An override's value is one line: its errors give the column in the value, not a position.
 std::unique_ptr<ConfigValue> parseDocument(const std::string& text, const std::string& what,
-                                           int source, const std::string& path_prefix) {
+                                           int source, const std::string& path_prefix,
+                                           bool is_override = false) {
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
+    if (is_override) {
+      const std::string at =
+          e.mark.is_null() ? "" : " (at column " + std::to_string(e.mark.column + 1) + " of the value)";
+      throw Error(what + ": malformed YAML value: " + e.msg + at);
+    }
     throw Error(position(what, e.mark) + ": malformed YAML: " + e.msg);
   }
   if (docs.size() > 1) {
@@ -253,7 +260,7 @@ void ConfigFile::applyOverride(const std::string& assignment) {
   if (text.empty()) throw Error(what + ": empty value for '" + key_path + "'");
 
   const int source = static_cast<int>(tree_->sources.size());
-  std::unique_ptr<ConfigValue> value = parseDocument(text, what, source, key_path);
+  std::unique_ptr<ConfigValue> value = parseDocument(text, what, source, key_path, true);
   forgetPositions(*value);
   tree_->sources.push_back(what);
 

@@ -17,6 +17,15 @@ using detail::ConfigValue;
 
 // ---- NumberCheck -----------------------------------------------------------------------------
 
+namespace {
+// Shortest text of a bound for messages ("0", "1.5").
+std::string boundText(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
+  return std::string(buf, r.ptr);
+}
+}  // namespace
+
 bool NumberCheck::accepts(double value) const {
   if (std::isnan(value)) return allow_nan;
   if (std::isinf(value) && !allow_infinity) return false;
@@ -36,12 +45,12 @@ std::string NumberCheck::describe(const std::string& noun) const {
   const bool has_lower = std::isfinite(lower);
   const bool has_upper = std::isfinite(upper);
   if (has_lower && has_upper) {
-    s += std::string(" in ") + (lower_strict ? "(" : "[") + formatConfigDouble(lower) + ", " +
-         formatConfigDouble(upper) + (upper_strict ? ")" : "]");
+    s += std::string(" in ") + (lower_strict ? "(" : "[") + boundText(lower) + ", " +
+         boundText(upper) + (upper_strict ? ")" : "]");
   } else if (has_lower) {
-    s += (lower_strict ? " > " : " >= ") + formatConfigDouble(lower);
+    s += (lower_strict ? " > " : " >= ") + boundText(lower);
   } else if (has_upper) {
-    s += (upper_strict ? " < " : " <= ") + formatConfigDouble(upper);
+    s += (upper_strict ? " < " : " <= ") + boundText(upper);
   }
   if (allow_infinity && !integer) {
     const bool pos = accepts(std::numeric_limits<double>::infinity());

@@ -20,9 +20,14 @@ std::string formatConfigDouble(double v) {
   if (std::isnan(v)) return ".nan";
   if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
   char buf[64];
-  // Shortest representation that parses back to exactly v.
+  // Shortest representation that parses back to exactly v ...
   const auto r = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, r.ptr);
+  std::string s(buf, r.ptr);
+  // ... with a decimal point, so that YAML 1.1 readers (PyYAML) also see a float: "9.0",
+  // "1.0e-06" (to_chars already writes the exponent with its sign).
+  const auto e = s.find('e');
+  if (s.find('.') == std::string::npos) s.insert(e == std::string::npos ? s.size() : e, ".0");
+  return s;
 }
 
 namespace detail {

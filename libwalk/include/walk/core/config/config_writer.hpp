@@ -97,7 +97,8 @@ class ConfigWriter {
 };
 
 /// Text of a double as ConfigWriter writes it: the shortest decimal that reads back to the
-/// same double ("0.1", "1e-06", "72711"); ".inf", "-.inf", ".nan" for non-finite values.
+/// same double, always with a decimal point so that YAML 1.1 readers see a float too
+/// ("0.1", "1.0e-06", "72711.0"); ".inf", "-.inf", ".nan" for non-finite values.
 std::string formatConfigDouble(double v);
 
 namespace detail {
