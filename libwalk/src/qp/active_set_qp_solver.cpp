@@ -101,6 +101,10 @@ class GoldfarbIdnani {
   void dropFromActiveSet(int k);
   // Solution of the equality-constrained problem on the active set; u from the same.
   void refineOnActiveSet();
+  // One step of iterative refinement of the equality-constrained problem on the active set:
+  // residuals r1 = H x + g - N u, r2 = N'x - b_A computed from the data, correction from the
+  // same factors. Recovers accuracy lost to an ill-conditioned H.
+  void iterativeRefinement();
   void finish(QpResult& result, QpStatus status);
 
   const QpProblemRef& p_;
@@ -241,6 +245,42 @@ void GoldfarbIdnani::refineOnActiveSet() {
   if (q_ > 0) {
     w_.u.head(q_) = y.head(q_) + jtg.head(q_);
     w_.R.topLeftCorner(q_, q_).template triangularView<Eigen::Upper>().solveInPlace(w_.u.head(q_));
+  }
+}
+
+void GoldfarbIdnani::iterativeRefinement() {
+  auto J = w_.J.topLeftCorner(n_, n_);
+  auto x = w_.x.head(n_);
+  auto r1 = w_.hx.head(n_);
+  auto y = w_.y.head(n_);
+  auto jtr = w_.jtg.head(n_);
+  // r1 = H x + g - N u, with N u = sum_k u_k a_k n_k; y(0:q) = -(N'x - b_A).
+  r1.noalias() = p_.H * x;
+  r1 += p_.g;
+  for (int k = 0; k < q_; ++k) {
+    const int id = w_.active_id[k];
+    const int a = w_.active_sign[k];
+    const double ua = a * w_.u[k];
+    if (id < m_) {
+      r1.noalias() -= ua * p_.C.row(id).transpose();
+      y[k] = rhs(id, a) - a * p_.C.row(id).dot(x);
+    } else {
+      r1[id - m_] -= ua;
+      y[k] = rhs(id, a) - a * x[id - m_];
+    }
+  }
+  // Correction: dx = J1 R^-T (-r2) - J2 J2' r1, du = R^-1 (R^-T (-r2) + J1' r1).
+  jtr.noalias() = J.transpose() * r1;
+  if (q_ > 0) {
+    w_.R.topLeftCorner(q_, q_).transpose().template triangularView<Eigen::Lower>().solveInPlace(
+        y.head(q_));
+  }
+  y.tail(n_ - q_) = -jtr.tail(n_ - q_);
+  x.noalias() += J * y;
+  if (q_ > 0) {
+    y.head(q_) += jtr.head(q_);
+    w_.R.topLeftCorner(q_, q_).template triangularView<Eigen::Upper>().solveInPlace(y.head(q_));
+    w_.u.head(q_) += y.head(q_);
   }
 }
 
@@ -412,6 +452,7 @@ QpStatus GoldfarbIdnani::run(QpResult& result, bool warm_start) {
   }
 
   refineOnActiveSet();
+  iterativeRefinement();
   finish(result, QpStatus::Optimal);
   return QpStatus::Optimal;
 }
