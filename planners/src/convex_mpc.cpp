@@ -1,0 +1,427 @@
+#include "walk/planners/convex_mpc.hpp"
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "walk/core/error.hpp"
+
+namespace walk {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Eigen::Matrix3d skewOf(const Eigen::Vector3d& a) {
+  Eigen::Matrix3d S;
+  S << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
+  return S;
+}
+
+Eigen::Matrix3d rotZ(double yaw) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  Eigen::Matrix3d R;
+  R << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+  return R;
+}
+
+using Mat63 = Eigen::Matrix<double, 6, 3>;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+void ConvexMpcConfig::validate() const {
+  std::ostringstream msg;
+  msg << "ConvexMpcConfig: ";
+  if (horizon < 1) {
+    msg << "horizon must be >= 1, got " << horizon;
+  } else if (!(dt > 0.0) || !std::isfinite(dt)) {
+    msg << "dt must be finite and > 0 s, got " << dt;
+  } else if (!state_weights.allFinite() || (state_weights.array() < 0.0).any()) {
+    msg << "state_weights must be finite and >= 0, got [" << state_weights.transpose() << "]";
+  } else if (!(force_weight > 0.0) || !std::isfinite(force_weight)) {
+    msg << "force_weight must be finite and > 0, got " << force_weight;
+  } else if (!(mu > 0.0) || !std::isfinite(mu)) {
+    msg << "mu must be finite and > 0, got " << mu;
+  } else if (!(f_min >= 0.0) || !(f_max > f_min) || !std::isfinite(f_max)) {
+    msg << "force bounds must satisfy 0 <= f_min < f_max < inf, got f_min = " << f_min
+        << ", f_max = " << f_max;
+  } else {
+    return;
+  }
+  throw Error(msg.str());
+}
+
+struct ConvexMpc::Workspace {
+  int N = 0;
+  int nmax = 0, mmax = 0;
+  // Condensed QP (max sizes; the leading n x n / m x n parts are used).
+  Eigen::MatrixXd H, C;
+  Eigen::VectorXd g, lb, ub, lx, ux;
+  int n = 0, m = 0;
+  int written_rows = 0;          // rows of C with nonzeros from the previous solve
+  std::vector<int> row_var;      // (mmax) base variable of each written row
+  // Per step j = 0..N-1.
+  std::vector<Eigen::Matrix3d> Rz, Iinv;
+  std::vector<std::array<int, 4>> legs;  // stance legs of step j
+  std::vector<int> count;                // number of stance legs of step j
+  std::vector<int> first;                // index of the first stance foot of step j
+  std::vector<Eigen::Matrix3d> K;        // (4N) [r_{a,j}]x per foot slot (j, slot)
+  // Translational closed forms (N x N): Tp(j,l) = sum_{k>max(j,l)} c_kj c_kl, Tv = N - max.
+  Eigen::MatrixXd Tp, Tv;
+  // Rotational chain.
+  std::vector<Mat63> S;                  // (N+1) sensitivities of z_k to s_l
+  std::vector<Vec6> z, lam;              // (N+1) free response, adjoint
+  Eigen::Matrix<double, 3, Eigen::Dynamic> gF, gtau;  // (3 x N) wrench-space gradient
+  // Warm start bookkeeping.
+  ContactTable last_contacts;
+  bool have_last = false;
+  // One result per possible n (= 3 c), so that no resize happens in solve().
+  std::vector<QpResult> results;
+};
+
+ConvexMpc::ConvexMpc(const ConvexMpcConfig& config)
+    : config_(config), model_(config.body), N_(config.horizon) {
+  config_.validate();
+  ws_ = std::make_unique<Workspace>();
+  Workspace& w = *ws_;
+  const int N = N_;
+  w.N = N;
+  w.nmax = 12 * N;
+  w.mmax = 16 * N;
+  w.H.setZero(w.nmax, w.nmax);
+  w.C.setZero(w.mmax, w.nmax);
+  w.g.setZero(w.nmax);
+  w.lx.setZero(w.nmax);
+  w.ux.setZero(w.nmax);
+  w.lb.setZero(w.mmax);
+  w.ub.setZero(w.mmax);
+  w.row_var.assign(w.mmax, 0);
+  w.Rz.assign(N, Eigen::Matrix3d::Identity());
+  w.Iinv.assign(N, Eigen::Matrix3d::Identity());
+  w.legs.assign(N, {0, 0, 0, 0});
+  w.count.assign(N, 0);
+  w.first.assign(N, 0);
+  w.K.assign(4 * N, Eigen::Matrix3d::Zero());
+  w.Tp.setZero(N, N);
+  w.Tv.setZero(N, N);
+  for (int j = 0; j < N; ++j) {
+    for (int l = 0; l < N; ++l) {
+      const int mx = std::max(j, l);
+      double s = 0.0;
+      for (int k = mx + 1; k <= N; ++k) s += (k - j - 0.5) * (k - l - 0.5);
+      w.Tp(j, l) = s;
+      w.Tv(j, l) = N - mx;
+    }
+  }
+  w.S.assign(N + 1, Mat63::Zero());
+  w.z.assign(N + 1, Vec6::Zero());
+  w.lam.assign(N + 2, Vec6::Zero());
+  w.gF.setZero(3, N);
+  w.gtau.setZero(3, N);
+  w.last_contacts.setZero(4, N);
+  w.results.resize(4 * N + 1);
+  for (int c = 0; c <= 4 * N; ++c) {
+    QpResult& r = w.results[c];
+    r.x.setZero(3 * c);
+    r.y_bounds.setZero(3 * c);
+    r.active_bounds.setZero(3 * c);
+    r.y_constraints.setZero(4 * c);
+    r.active_constraints.setZero(4 * c);
+  }
+  qp_ = makeQpSolver(config_.qp_backend, w.nmax, w.mmax, config_.qp);
+}
+
+ConvexMpc::~ConvexMpc() = default;
+
+ConvexMpcProblem ConvexMpc::makeProblem() const {
+  ConvexMpcProblem p;
+  p.reference.setZero(12, N_);
+  p.feet_horizon.setZero(3, 4 * N_);
+  p.contacts.setOnes(4, N_);
+  return p;
+}
+
+ConvexMpcSolution ConvexMpc::makeSolution() const {
+  ConvexMpcSolution s;
+  s.forces.setZero(12, N_);
+  return s;
+}
+
+void ConvexMpc::referenceFromCommand(
+    const MpcCommand& command, const Eigen::Matrix<double, 12, 1>& state,
+    Eigen::Ref<Eigen::Matrix<double, 12, Eigen::Dynamic>> reference) const {
+  const double dt = config_.dt;
+  double yaw = command.start ? command.start->z() : state(2);
+  Eigen::Vector2d xy = command.start ? Eigen::Vector2d(command.start->head<2>())
+                                     : Eigen::Vector2d(state.segment<2>(3));
+  for (Eigen::Index k = 0; k < reference.cols(); ++k) {
+    // Velocity over step k in the world frame at the yaw of the step's start, then integrate.
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    const Eigen::Vector2d v(c * command.velocity.x() - s * command.velocity.y(),
+                            s * command.velocity.x() + c * command.velocity.y());
+    xy += dt * v;
+    yaw += dt * command.yaw_rate;
+    auto col = reference.col(k);
+    col.setZero();
+    col(2) = yaw;
+    col.segment<2>(3) = xy;
+    col(5) = command.height;
+    col(8) = command.yaw_rate;
+    const double c1 = std::cos(yaw), s1 = std::sin(yaw);
+    col(9) = c1 * command.velocity.x() - s1 * command.velocity.y();
+    col(10) = s1 * command.velocity.x() + c1 * command.velocity.y();
+  }
+}
+
+bool ConvexMpc::condense(const ConvexMpcProblem& pb) {
+  Workspace& w = *ws_;
+  const int N = N_;
+  const double dt = config_.dt;
+  const double m = model_.mass();
+  const Eigen::Matrix<double, 12, 1>& q = config_.state_weights;
+  const bool vary = config_.vary_along_horizon;
+
+  // --- Sizes and validity of the input.
+  if (pb.reference.cols() != N || pb.contacts.cols() != N) return false;
+  if (vary && pb.feet_horizon.cols() != 4 * N) return false;
+  if (!pb.state.allFinite() || !pb.reference.allFinite() || !pb.feet.allFinite()) return false;
+  if (vary && !pb.feet_horizon.allFinite()) return false;
+
+  const Eigen::Vector3d p0 = pb.state.segment<3>(3);
+  const Eigen::Vector3d v0 = pb.state.segment<3>(9);
+
+  // --- Per-step model data: yaw, inverse world inertia, stance legs and their lever arms.
+  int feet = 0;
+  for (int j = 0; j < N; ++j) {
+    const double yaw = (vary && j > 0) ? pb.reference(2, j - 1) : pb.state(2);
+    w.Rz[j] = rotZ(yaw);
+    w.Iinv[j] = w.Rz[j] * model_.bodyInertiaInverse() * w.Rz[j].transpose();
+    const Eigen::Vector3d pc = (vary && j > 0) ? Eigen::Vector3d(pb.reference.col(j - 1).segment<3>(3)) : p0;
+    w.first[j] = feet;
+    int c = 0;
+    for (int leg = 0; leg < 4; ++leg) {
+      if (pb.contacts(leg, j) == 0) continue;
+      const Eigen::Vector3d foot = vary ? Eigen::Vector3d(pb.feet_horizon.col(4 * j + leg)) : Eigen::Vector3d(pb.feet.col(leg));
+      w.K[4 * j + c] = skewOf(foot - pc);
+      w.legs[j][c++] = leg;
+    }
+    w.count[j] = c;
+    feet += c;
+  }
+  const int n = 3 * feet;
+  const int mrows = 4 * feet;
+  w.n = n;
+  w.m = mrows;
+
+  // --- Translational free response errors and gradient (closed form + O(N) sums).
+  const Eigen::Vector3d gvec(0.0, 0.0, -model_.gravity());
+  const Eigen::Vector3d qp = q.segment<3>(3), qv = q.segment<3>(9);
+  double constant = 0.0;
+  {
+    // Backward sums over k > j: E1 = sum e_p,k, W = sum (k - j) e_p,k, V = sum e_v,k.
+    Eigen::Vector3d E1 = Eigen::Vector3d::Zero(), W = Eigen::Vector3d::Zero(),
+                    V = Eigen::Vector3d::Zero();
+    for (int j = N - 1; j >= 0; --j) {
+      const int k = j + 1;
+      const double t = k * dt;
+      const Eigen::Vector3d ep = p0 + t * v0 + 0.5 * t * t * gvec - pb.reference.col(k - 1).segment<3>(3);
+      const Eigen::Vector3d ev = v0 + t * gvec - pb.reference.col(k - 1).segment<3>(9);
+      constant += ep.dot(qp.cwiseProduct(ep)) + ev.dot(qv.cwiseProduct(ev));
+      E1 += ep;
+      W += E1;  // W_j = W_{j+1} + E1_j
+      V += ev;
+      const Eigen::Vector3d Sp = W - 0.5 * E1;  // sum_{k>j} (k - j - 1/2) e_p,k
+      w.gF.col(j) = (dt * dt / m) * qp.cwiseProduct(Sp) + (dt / m) * qv.cwiseProduct(V);
+    }
+  }
+
+  // --- Rotational chain: free response, adjoint, gradient in torque space.
+  Vec6 qz;
+  qz << q.segment<3>(0), q.segment<3>(6);
+  w.z[0] << pb.state.segment<3>(0), pb.state.segment<3>(6);
+  for (int k = 0; k < N; ++k) {
+    // z_{k+1} = A_k z_k
+    w.z[k + 1] = w.z[k];
+    w.z[k + 1].head<3>() += dt * (w.Rz[k].transpose() * w.z[k].tail<3>());
+  }
+  w.lam[N + 1].setZero();
+  for (int k = N; k >= 1; --k) {
+    Vec6 e;
+    e << w.z[k].head<3>() - pb.reference.col(k - 1).segment<3>(0),
+        w.z[k].tail<3>() - pb.reference.col(k - 1).segment<3>(6);
+    constant += e.dot(qz.cwiseProduct(e));
+    // lam_k = Qz e_k + A_k' lam_{k+1}  (A_N unused: lam_{N+1} = 0)
+    Vec6 l = qz.cwiseProduct(e);
+    if (k < N) {
+      l += w.lam[k + 1];
+      l.tail<3>() += dt * (w.Rz[k] * w.lam[k + 1].head<3>());
+    }
+    w.lam[k] = l;
+  }
+  for (int j = 0; j < N; ++j) {
+    // gs_j = E_j' lam_{j+1}, gtau_j = I_j^-1 gs_j
+    const Eigen::Vector3d gs =
+        (0.5 * dt * dt) * (w.Rz[j] * w.lam[j + 1].head<3>()) + dt * w.lam[j + 1].tail<3>();
+    w.gtau.col(j) = w.Iinv[j] * gs;
+  }
+  cost_constant_ = constant;
+
+  // --- Gradient g_(j,a) = 2 (gF_j + [r]x' gtau_j).
+  for (int j = 0; j < N; ++j) {
+    for (int c = 0; c < w.count[j]; ++c) {
+      const int v = 3 * (w.first[j] + c);
+      w.g.segment<3>(v) = 2.0 * (w.gF.col(j) + w.K[4 * j + c].transpose() * w.gtau.col(j));
+    }
+  }
+
+  // --- Hessian by block recursion over the rotational chain, one column step l at a time.
+  const Eigen::Vector3d wp = qp * (dt * dt / m) * (dt * dt / m);
+  const Eigen::Vector3d wv = qv * (dt / m) * (dt / m);
+  const double two_r = 2.0 * config_.force_weight;
+  for (int l = 0; l < N; ++l) {
+    const int cl = w.count[l];
+    if (cl == 0) continue;
+    // S_{l+1} = E_l, S_{k+1} = A_k S_k.
+    Mat63& S1 = w.S[l + 1];
+    S1.topRows<3>() = (0.5 * dt * dt) * w.Rz[l].transpose();
+    S1.bottomRows<3>().setIdentity();
+    S1.bottomRows<3>() *= dt;
+    for (int k = l + 1; k < N; ++k) {
+      w.S[k + 1] = w.S[k];
+      w.S[k + 1].topRows<3>() += dt * (w.Rz[k].transpose() * w.S[k].bottomRows<3>());
+    }
+    const int cb = 3 * w.first[l];
+    Mat63 Lam = Mat63::Zero();
+    std::array<Eigen::Matrix3d, 4> Y;
+    for (int j = N - 1; j >= l; --j) {
+      // Lam_{j,l} = Qz S_{j+1} + A_{j+1}' Lam_{j+1,l}
+      if (j < N - 1) Lam.bottomRows<3>() += dt * (w.Rz[j + 1] * Lam.topRows<3>());
+      Lam += qz.asDiagonal() * w.S[j + 1];
+      const int cj = w.count[j];
+      if (cj == 0) continue;
+      // M^s_jl = E_j' Lam, M^tau = I_j^-1 M^s I_l^-1.
+      const Eigen::Matrix3d Ms =
+          (0.5 * dt * dt) * (w.Rz[j] * Lam.topRows<3>()) + dt * Lam.bottomRows<3>();
+      const Eigen::Matrix3d Mt = w.Iinv[j] * Ms * w.Iinv[l];
+      const Eigen::Vector3d MF = w.Tp(j, l) * wp + w.Tv(j, l) * wv;
+      for (int b = 0; b < cl; ++b) Y[b] = Mt * w.K[4 * l + b];
+      const int ra = 3 * w.first[j];
+      for (int a = 0; a < cj; ++a) {
+        const Eigen::Matrix3d KaT = w.K[4 * j + a].transpose();
+        for (int b = 0; b < cl; ++b) {
+          Eigen::Matrix3d Hab = KaT * Y[b];
+          Hab.diagonal() += MF;
+          Hab *= 2.0;
+          if (j == l && a == b) Hab.diagonal().array() += two_r;
+          w.H.block<3, 3>(ra + 3 * a, cb + 3 * b) = Hab;
+          if (j != l) w.H.block<3, 3>(cb + 3 * b, ra + 3 * a) = Hab.transpose();
+        }
+      }
+    }
+  }
+
+  // --- Friction pyramid rows (general constraints) and normal-force bounds (simple bounds).
+  for (int r = 0; r < w.written_rows; ++r) {
+    const int v = w.row_var[r];
+    w.C(r, v) = 0.0;
+    w.C(r, v + 1) = 0.0;
+    w.C(r, v + 2) = 0.0;
+  }
+  const double mu = config_.mu;
+  for (int f = 0; f < feet; ++f) {
+    const int v = 3 * f, r = 4 * f;
+    // f_x - mu f_z <= 0, f_x + mu f_z >= 0, same for f_y.
+    w.C(r, v) = 1.0;
+    w.C(r, v + 2) = -mu;
+    w.C(r + 1, v) = 1.0;
+    w.C(r + 1, v + 2) = mu;
+    w.C(r + 2, v + 1) = 1.0;
+    w.C(r + 2, v + 2) = -mu;
+    w.C(r + 3, v + 1) = 1.0;
+    w.C(r + 3, v + 2) = mu;
+    w.lb(r) = -kInf;
+    w.ub(r) = 0.0;
+    w.lb(r + 1) = 0.0;
+    w.ub(r + 1) = kInf;
+    w.lb(r + 2) = -kInf;
+    w.ub(r + 2) = 0.0;
+    w.lb(r + 3) = 0.0;
+    w.ub(r + 3) = kInf;
+    for (int i = 0; i < 4; ++i) w.row_var[r + i] = v;
+    w.lx.segment<3>(v) << -kInf, -kInf, config_.f_min;
+    w.ux.segment<3>(v) << kInf, kInf, config_.f_max;
+  }
+  w.written_rows = mrows;
+  return true;
+}
+
+QpProblemRef ConvexMpc::lastQp() const {
+  const Workspace& w = *ws_;
+  return QpProblemRef{w.H.topLeftCorner(w.n, w.n), w.g.head(w.n), w.C.topLeftCorner(w.m, w.n),
+                      w.lb.head(w.m),           w.ub.head(w.m), w.lx.head(w.n),
+                      w.ux.head(w.n)};
+}
+
+QpStatus ConvexMpc::solve(const ConvexMpcProblem& problem, ConvexMpcSolution& solution) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Workspace& w = *ws_;
+  solution.forces.setZero(12, N_);
+  solution.first_forces.setZero();
+  solution.qp_iterations = 0;
+  solution.warm_started = false;
+  if (!condense(problem)) {
+    w.n = w.m = 0;
+    w.have_last = false;
+    solution.status = QpStatus::InvalidInput;
+    solution.variables = solution.constraints = 0;
+    return solution.status;
+  }
+  solution.variables = w.n;
+  solution.constraints = w.m;
+  solution.setup_seconds = secondsSince(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+
+  if (w.n == 0) {
+    // Whole horizon in flight: nothing to decide.
+    solution.status = QpStatus::Optimal;
+    solution.qp_objective = 0.0;
+    solution.cost = cost_constant_;
+    solution.kkt_residual = solution.primal_residual = 0.0;
+    solution.qp_seconds = secondsSince(t1);
+    w.have_last = false;
+    return solution.status;
+  }
+
+  const bool warm = config_.warm_start && w.have_last && (problem.contacts == w.last_contacts);
+  QpResult& result = w.results[w.n / 3];
+  const QpStatus status = qp_->solve(lastQp(), result, warm);
+  w.last_contacts = problem.contacts;
+  w.have_last = true;
+  solution.qp_seconds = secondsSince(t1);
+
+  // Unpack the stance forces; swing legs stay exactly zero.
+  for (int j = 0; j < N_; ++j) {
+    for (int c = 0; c < w.count[j]; ++c) {
+      const int leg = w.legs[j][c];
+      solution.forces.block<3, 1>(3 * leg, j) = result.x.segment<3>(3 * (w.first[j] + c));
+    }
+  }
+  for (int leg = 0; leg < 4; ++leg) solution.first_forces.col(leg) = solution.forces.block<3, 1>(3 * leg, 0);
+  solution.status = status;
+  solution.qp_objective = result.objective;
+  solution.cost = result.objective + cost_constant_;
+  solution.qp_iterations = result.iterations;
+  solution.kkt_residual = result.kkt_residual;
+  solution.primal_residual = result.primal_residual;
+  solution.warm_started = warm;
+  return status;
+}
+
+}  // namespace walk
