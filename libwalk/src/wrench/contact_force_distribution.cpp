@@ -43,6 +43,16 @@ struct ContactForceDistribution::Workspace {
         prev_layout(2 * max_forces, 0) {
     prev_point.setZero();
     prev_vertex.setZero();
+    results.reserve(max_forces + 32);
+    result_sizes.reserve(max_forces + 32);
+    for (int k = 1; k <= max_forces; ++k) {
+      QpResult& r = resultFor(3 * k, 4 * k);
+      r.x.resize(3 * k);
+      r.y_bounds.resize(3 * k);
+      r.active_bounds.resize(3 * k);
+      r.y_constraints.resize(4 * k);
+      r.active_constraints.resize(4 * k);
+    }
   }
 
   int max_forces;
@@ -61,7 +71,23 @@ struct ContactForceDistribution::Workspace {
   std::vector<char> prev_point_valid, prev_vertex_valid;
   std::vector<int> layout, prev_layout;  // active contact indices, to decide on a warm start
   int layout_size = 0, prev_layout_size = -1;
-  QpResult result;
+  // QP results per problem size (n, m): a QpResult allocates when its size changes, so one is
+  // kept per size met (preallocated for point contacts only: n = 3K, m = 4K).
+  std::vector<QpResult> results;
+  std::vector<std::pair<int, int>> result_sizes;
+
+  QpResult& resultFor(int n, int m) {
+    for (std::size_t i = 0; i < result_sizes.size(); ++i) {
+      if (result_sizes[i] == std::make_pair(n, m)) return results[i];
+    }
+    if (results.size() < results.capacity()) {
+      results.emplace_back();
+      result_sizes.emplace_back(n, m);
+      return results.back();
+    }
+    result_sizes.back() = {n, m};
+    return results.back();
+  }
 };
 
 namespace {
@@ -227,8 +253,8 @@ QpStatus ContactForceDistribution::solve(const ContactSet& contacts,
   H.noalias() = G.transpose() * SG;
   H.diagonal().array() += alpha + beta;
   auto gv = w.g.head(n);
-  gv.noalias() = -(SG.transpose() * w_desired);
-  gv -= beta * fp;
+  gv.noalias() = SG.transpose() * w_desired;  // (-(A b) would evaluate into a heap temporary)
+  gv = -gv - beta * fp;
 
   // Constraints: 4 pyramid rows per force, normal bounds as variable bounds, one row per
   // active surface with bounds on the total normal force.
@@ -290,17 +316,18 @@ QpStatus ContactForceDistribution::solve(const ContactSet& contacts,
   for (int i = 0; same_layout && i < w.layout_size; ++i) same_layout = w.layout[i] == w.prev_layout[i];
 
   const QpProblemRef problem{H, gv, C, w.lb.head(m), w.ub.head(m), w.lx.head(n), w.ux.head(n)};
-  const QpStatus status = solver_->solve(problem, w.result, same_layout);
+  QpResult& result = w.resultFor(n, m);
+  const QpStatus status = solver_->solve(problem, result, same_layout);
   out.status = status;
-  out.iterations = w.result.iterations;
+  out.iterations = result.iterations;
 
-  const bool have_x = w.result.x.size() == n && w.result.x.allFinite() &&
+  const bool have_x = result.x.size() == n && result.x.allFinite() &&
                       (status == QpStatus::Optimal || status == QpStatus::IterationLimit);
   if (!have_x) {
     w.prev_layout_size = -1;
     return status;
   }
-  const auto f = w.result.x.head(n);
+  const auto f = result.x.head(n);
 
   // Forces in world axes, surface wrenches, achieved wrench.
   out.wrench.noalias() = G * f;

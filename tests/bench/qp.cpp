@@ -1,0 +1,94 @@
+// Dense QP benchmarks: the Goldfarb-Idnani active-set solver (cold and warm) against Ipopt on
+// the same seeded random problems. Goal: 60 variables, 100 inequalities, median <= 30 us.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include <walk/core/qp/qp_solver.hpp>
+
+#include "core/test_qp_random.hpp"
+
+namespace {
+
+using walk::QpResult;
+using walk::QpStatus;
+
+// The benchmark problem: n variables, m one-sided inequalities C x <= ub, box bounds on half of
+// the variables; two slightly different copies (gradient and bounds perturbed) so that a warm
+// start re-solves a perturbed problem, as in a control loop.
+struct Pair {
+  walk::test::RandomQp a, b;
+};
+
+Pair makePair(int n, int m, unsigned seed) {
+  walk::test::RandomQpOptions o;
+  o.only_upper = true;
+  Pair p{walk::test::makeRandomQp(n, m, seed, o), {}};
+  p.b = p.a;
+  std::mt19937 rng(seed + 1000);
+  std::normal_distribution<double> N(0.0, 1.0);
+  for (int i = 0; i < n; ++i) p.b.g[i] += 1e-2 * N(rng);
+  for (int j = 0; j < m; ++j) p.b.ub[j] += 1e-3 * N(rng);
+  return p;
+}
+
+void counters(benchmark::State& state, const QpResult& r, int n, int m) {
+  state.counters["n"] = n;
+  state.counters["m"] = m;
+  state.counters["qp_iterations"] = r.iterations;
+  state.counters["active"] = static_cast<double>((r.active_constraints.array() != 0).count() +
+                                                 (r.active_bounds.array() != 0).count());
+}
+
+void BM_ActiveSetCold(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
+  const Pair p = makePair(n, m, 42);
+  walk::ActiveSetQpSolver solver(n, m);
+  QpResult r;
+  if (solver.solve(p.a.ref(), r) != QpStatus::Optimal) state.SkipWithError("not optimal");
+  bool flip = false;
+  for (auto _ : state) {
+    solver.solve(flip ? p.b.ref() : p.a.ref(), r, false);
+    flip = !flip;
+    benchmark::DoNotOptimize(r.x.data());
+  }
+  counters(state, r, n, m);
+}
+
+void BM_ActiveSetWarm(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
+  const Pair p = makePair(n, m, 42);
+  walk::ActiveSetQpSolver solver(n, m);
+  QpResult r;
+  if (solver.solve(p.a.ref(), r) != QpStatus::Optimal) state.SkipWithError("not optimal");
+  bool flip = false;
+  for (auto _ : state) {
+    solver.solve(flip ? p.b.ref() : p.a.ref(), r, true);
+    flip = !flip;
+    benchmark::DoNotOptimize(r.x.data());
+  }
+  counters(state, r, n, m);
+}
+
+void BM_Ipopt(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
+  const Pair p = makePair(n, m, 42);
+  walk::IpoptQpSolver solver(n, m);
+  QpResult r;
+  if (solver.solve(p.a.ref(), r) != QpStatus::Optimal) state.SkipWithError("not optimal");
+  bool flip = false;
+  for (auto _ : state) {
+    solver.solve(flip ? p.b.ref() : p.a.ref(), r, false);
+    flip = !flip;
+    benchmark::DoNotOptimize(r.x.data());
+  }
+  counters(state, r, n, m);
+}
+
+}  // namespace
+
+BENCHMARK(BM_ActiveSetCold)->Args({60, 100})->Args({12, 20})->Args({30, 60})->Args({150, 300})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActiveSetWarm)->Args({60, 100})->Args({12, 20})->Args({30, 60})->Args({150, 300})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Ipopt)->Args({60, 100})->Args({12, 20})->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();
