@@ -203,7 +203,7 @@ TEST(ConfigErrors, UnknownNestedKeyNamesFullPathWithListIndex) {
       "  lenght: 0.2\n");
   Plan p;
   const std::string msg = errorOf([&] { walk::loadConfig(f.root(), p); });
-  EXPECT_CONTAINS(msg, "2 keys");
+  EXPECT_CONTAINS(msg, "test.yaml: 2 entries were not read");
   EXPECT_CONTAINS(msg, "test.yaml:5:5: unknown key 'steps[1].positon'");
   EXPECT_CONTAINS(msg, "test.yaml:7:3: unknown key 'foot.lenght'");
   EXPECT_CONTAINS(msg, "did you mean 'length'");
@@ -340,6 +340,48 @@ TEST(ConfigErrors, FailAtAKeyUsesItsLine) {
   ASSERT_GT(lo, hi);
   const std::string msg = errorOf([&] { r.fail("upper", "must be >= lower (2)"); });
   EXPECT_CONTAINS(msg, "test.yaml:2:8: key 'upper': must be >= lower (2)");
+}
+
+// ---- YAML features ----------------------------------------------------------------------------
+
+TEST(ConfigNode, TagsBlockScalarsAnchorsAndMergeKeys) {
+  const ConfigFile f = doc(R"(
+s: !!str 5
+f: !!float 2
+text: |
+  two
+  lines
+defaults: &defaults {kp: 100, kd: 10, ki: 1}
+leg:
+  <<: *defaults
+  kd: 20
+arm:
+  <<: [{kp: 1}, *defaults]
+alias: *defaults
+unused: 1
+)");
+  const ConfigNode r = f.root();
+  EXPECT_EQ(r.required<std::string>("s"), "5");
+  EXPECT_THROW(r.required<int>("s"), walk::Error);  // explicitly a string
+  EXPECT_EQ(r.required<double>("f"), 2.0);
+  EXPECT_EQ(r.required<std::string>("text"), "two\nlines\n");
+  const ConfigNode leg = r.child("leg");
+  EXPECT_EQ(leg.required<int>("kp"), 100);  // merged
+  EXPECT_EQ(leg.required<int>("kd"), 20);   // explicit key wins over the merge
+  EXPECT_EQ(leg.required<int>("ki"), 1);
+  EXPECT_FALSE(leg.has("<<"));
+  EXPECT_EQ(r.child("arm").required<int>("kp"), 1);  // the first map of the list wins
+  EXPECT_EQ(r.child("arm").required<int>("kd"), 10);
+  EXPECT_EQ(r.child("alias").required<int>("kd"), 10);
+  // A merged key that nothing reads is reported like any other.
+  r.ignore("defaults");
+  r.child("arm").ignoreAll();
+  r.child("alias").ignoreAll();
+  const std::string msg = errorOf([&] { r.finish(); });
+  EXPECT_CONTAINS(msg, "unknown key 'unused'");
+  EXPECT_EQ(msg.find("'leg."), std::string::npos) << msg;
+  EXPECT_THROW(doc("a: !custom 3\n"), walk::Error);
+  EXPECT_CONTAINS(errorOf([] { doc("a:\n  <<: 3\n"); }), "a merge key takes a map");
 }
 
 // ---- consumption ------------------------------------------------------------------------------

@@ -160,6 +160,16 @@ TEST(ConfigOverrides, DumpShowsTheOverriddenDocument) {
   EXPECT_EQ(p.solver.max_iter, 4);
 }
 
+TEST(ConfigOverrides, RecognisesOverrideArguments) {
+  EXPECT_TRUE(ConfigFile::isOverride("step_time=0.7"));
+  EXPECT_TRUE(ConfigFile::isOverride("plan.steps[3].position=[0, 1, 2]"));
+  EXPECT_TRUE(ConfigFile::isOverride("name=a=b"));
+  EXPECT_FALSE(ConfigFile::isOverride("--plan=file.yaml"));
+  EXPECT_FALSE(ConfigFile::isOverride("plan.yaml"));
+  EXPECT_FALSE(ConfigFile::isOverride("=3"));
+  EXPECT_FALSE(ConfigFile::isOverride("a..b=3"));
+}
+
 TEST(ConfigOverrides, OverridesOnAnEmptyDocument) {
   ConfigFile f = ConfigFile::parse("", "empty.yaml");
   f.applyOverride("solver.max_iter=9");

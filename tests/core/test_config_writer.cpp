@@ -188,6 +188,18 @@ TEST(ConfigWriter, ConfigStructRoundTripEqualsTheOriginal) {
   EXPECT_EQ(y["controller"]["inertia"][1][2].as<double>(), c.inertia(1, 2));
 }
 
+TEST(ConfigWriter, ConfigToYamlWritesTheStructAtTheTopLevel) {
+  Gains g;
+  g.kp = 123.25;
+  const std::string text = walk::configToYaml(g, "gains used");
+  EXPECT_EQ(text.rfind("# gains used\nkp: 123.25\n", 0), 0u) << text;
+  Gains back;
+  back.kp = 0;
+  walk::loadConfig(ConfigFile::parse(text, "g.yaml").root(), back);
+  EXPECT_EQ(back.kp, g.kp);
+  EXPECT_EQ(back.axis_weights, g.axis_weights);
+}
+
 TEST(ConfigWriter, NestedListsAndMapsInLists) {
   ConfigWriter w;
   w.beginList("steps");

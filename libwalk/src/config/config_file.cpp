@@ -89,6 +89,7 @@ struct Converter {
       }
       case YAML::NodeType::Map: {
         v->kind = ConfigNode::Kind::Map;
+        std::vector<std::unique_ptr<ConfigValue>> merged;  // maps named by merge keys "<<"
         for (auto it = n.begin(); it != n.end(); ++it) {
           const YAML::Node& key = it->first;
           const YAML::Mark key_mark = key.Mark().is_null() ? mark : key.Mark();
@@ -99,6 +100,27 @@ struct Converter {
           }
           const std::string name = key.Scalar();
           const std::string child_path = joinPath(path, name);
+          if (name == "<<" && !isStringTag(key.Tag())) {
+            // YAML merge key: "<<: *defaults" or "<<: [*a, *b]"; explicit keys win.
+            auto m = convert(it->second, child_path, key_mark, depth + 1);
+            bool ok = m->kind == ConfigNode::Kind::Map;
+            if (m->kind == ConfigNode::Kind::Sequence) {
+              ok = true;
+              for (auto& item : m->items) {
+                if (item->kind != ConfigNode::Kind::Map) ok = false;
+              }
+              if (ok) {
+                for (auto& item : m->items) merged.push_back(std::move(item));
+              }
+            } else if (ok) {
+              merged.push_back(std::move(m));
+            }
+            if (!ok) {
+              throw Error(position(source_name, key_mark) + ": key '" + child_path +
+                          "': a merge key takes a map or a list of maps");
+            }
+            continue;
+          }
           if (const ConfigEntry* first = v->find(name)) {
             throw Error(position(source_name, key_mark) + ": duplicate key '" + child_path +
                         "' (first given at line " + std::to_string(first->line + 1) + ")");
@@ -109,6 +131,11 @@ struct Converter {
           e.column = key_mark.is_null() ? -1 : key_mark.column;
           e.value = convert(it->second, child_path, key_mark, depth + 1);
           v->entries.push_back(std::move(e));
+        }
+        for (auto& m : merged) {
+          for (auto& e : m->entries) {
+            if (v->find(e.key) == nullptr) v->entries.push_back(std::move(e));
+          }
         }
         break;
       }
@@ -308,6 +335,17 @@ void ConfigFile::applyOverride(const std::string& assignment) {
     }
     cur = slot->get();
   }
+}
+
+bool ConfigFile::isOverride(const std::string& argument) {
+  const auto eq = argument.find('=');
+  if (eq == std::string::npos || eq == 0 || argument[0] == '-') return false;
+  try {
+    parseKeyPath(trim(argument.substr(0, eq)), "");
+  } catch (const Error&) {
+    return false;
+  }
+  return true;
 }
 
 void ConfigFile::applyOverrides(const std::vector<std::string>& assignments) {

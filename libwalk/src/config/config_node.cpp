@@ -418,8 +418,8 @@ void ConfigNode::finish() const {
   collectUnread(*tree_, *value_, path_, problems);
   if (problems.empty()) return;
   if (problems.size() == 1) throw Error(problems.front());
-  std::string msg = std::to_string(problems.size()) + " keys of '" + source() +
-                    "' are not read by any loader:";
+  std::string msg = source() + ": " + std::to_string(problems.size()) +
+                    " entries were not read by the loader (unknown keys):";
   for (const auto& p : problems) msg += "\n  " + p;
   throw Error(msg);
 }

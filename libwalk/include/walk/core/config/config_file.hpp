@@ -43,6 +43,10 @@ class ConfigFile {
   /// list index out of range. Apply overrides before reading: views of a replaced node keep
   /// showing the old value.
   void applyOverride(const std::string& assignment);
+  /// True if a command-line argument has the form of an override "key.path=value" (a valid
+  /// key path before the first '=', not starting with '-'), so that a program can tell
+  /// `step_time=0.7` from its options and positional arguments.
+  static bool isOverride(const std::string& argument);
   /// Applies every override in order.
   void applyOverrides(const std::vector<std::string>& assignments);
 

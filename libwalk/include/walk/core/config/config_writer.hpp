@@ -158,4 +158,14 @@ void ConfigWriter::value_(const T& value) {
   }
 }
 
+/// YAML text of a config struct with `save(ConfigWriter&, const T&)`, its keys at the top level
+/// (for --dump-plan / --dump-scenario). `header` becomes a comment above the first key.
+template <class T>
+std::string configToYaml(const T& config, const std::string& header = "") {
+  ConfigWriter writer;
+  if (!header.empty()) writer.comment(header);
+  detail::saveByAdl(writer, config);
+  return writer.str();
+}
+
 }  // namespace walk
