@@ -10,6 +10,9 @@
 ///   [ 0  1 -mu ]
 ///   [ 0 -1 -mu ]
 /// plus -f_z <= -f_min and f_z <= f_max. In world axes (f_W = R f_C) the rows become A R^T.
+/// The MIT two-sided rows [1 0 mu; 1 0 -mu; 0 1 mu; 0 1 -mu; 0 0 1] with bounds
+/// [0, inf], [-inf, 0], [0, inf], [-inf, 0], [f_min, f_max] describe the same set (row
+/// [1 0 mu] f >= 0 is row [-1 0 -mu] f <= 0); frictionPyramidBounds() uses the rows above.
 /// This pyramid circumscribes the Coulomb cone |f_t| <= mu f_z (it admits tangential forces up
 /// to sqrt(2) mu f_z along the diagonals); use innerPyramidMu(mu) = mu / sqrt(2) for the
 /// inscribed pyramid when the true cone must not be exceeded.
