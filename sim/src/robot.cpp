@@ -569,6 +569,8 @@ Robot::Robot(World& world, const RobotConfig& config) : impl_(std::make_unique<I
 Robot::~Robot() = default;
 
 const RobotConfig& Robot::config() const { return impl_->config; }
+const World& Robot::world() const { return *impl_->world; }
+int Robot::footLink(int foot) const { return impl_->feet[static_cast<std::size_t>(foot)]; }
 const std::string& Robot::name() const { return impl_->name; }
 int Robot::nq() const { return static_cast<int>(impl_->joints.size()); }
 const std::vector<std::string>& Robot::jointNames() const { return impl_->joint_names; }

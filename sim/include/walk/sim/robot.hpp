@@ -104,6 +104,8 @@ class Robot {
   Robot& operator=(const Robot&) = delete;
 
   const RobotConfig& config() const;
+  /// The world the robot lives in.
+  const World& world() const;
   const std::string& name() const;
   /// Number of joints n.
   int nq() const;
@@ -165,6 +167,8 @@ class Robot {
 
   /// Foot names (RobotConfig::feet) and the wrench on each during the last step.
   const std::vector<std::string>& feet() const;
+  /// Link index of foot `foot`.
+  int footLink(int foot) const;
   FootWrench footWrench(int foot) const;
   /// Total contact force on all foot bodies during the last step, world [N].
   Eigen::Vector3d totalFootForce() const;

@@ -1,0 +1,51 @@
+#pragma once
+/// \file
+/// The CSV log of a run: one row per logged tick, a header naming every column.
+///
+/// Columns: t; base_x, base_y, base_z, base_qw, base_qx, base_qy, base_qz (base link pose,
+/// world); base_vx..base_vz, base_wx..base_wz (origin velocity and angular velocity, world);
+/// com_x..com_z; q_<joint>, qd_<joint>, tau_<joint> for every joint; <foot>_fx, _fy, _fz,
+/// _tx, _ty, _tz for every foot (sole frame); zmp_x, zmp_y, zmp_z (measured, world; empty
+/// when no foot is loaded); imu_gx..imu_gz, imu_ax..imu_az (IMU frame); ref_<name> for each
+/// controller reference. Numbers are written as the shortest text that reads back to the
+/// same double, so two identical runs give byte-identical files.
+
+#include <Eigen/Core>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "walk/sim/sensors.hpp"
+
+namespace walk::sim {
+
+/// Writes the CSV log to a file, buffered. Not copyable.
+class CsvLog {
+ public:
+  /// Opens `path` for writing and writes the header; walk::Error naming the path on failure.
+  CsvLog(const std::string& path, const std::vector<std::string>& joints,
+         const std::vector<std::string>& feet, const std::vector<std::string>& references);
+  ~CsvLog();
+  CsvLog(const CsvLog&) = delete;
+  CsvLog& operator=(const CsvLog&) = delete;
+
+  /// Appends one row. Allocates nothing after the first rows; never throws.
+  void write(const SensorData& s, const Eigen::VectorXd& references);
+  /// Flushes and closes; walk::Error if writing failed (disk full...).
+  void close();
+  /// Number of rows written.
+  long rows() const { return rows_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  void number(double v);
+  void flushBuffer();
+
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  std::string buffer_;
+  long rows_ = 0;
+  bool failed_ = false;
+};
+
+}  // namespace walk::sim

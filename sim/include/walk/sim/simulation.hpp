@@ -1,0 +1,128 @@
+#pragma once
+/// \file
+/// A simulation run: world + robot + sensors + controller + pushes, stepped to a duration,
+/// with the divergence check, fall detection, logging and the run summary.
+///
+/// Step k (time t_k = k h):
+///   1. every `control_steps` steps: read the sensors at t_k, controller.update(), new command;
+///   2. every `log_steps` steps: write the log row of t_k (sensors at t_k);
+///   3. add the pushes active at step k;
+///   4. World::step() (actuators evaluate the command, contacts, integration);
+///   5. divergence check (non-finite or exploding body state: the run stops, status Diverged)
+///      and fall check (base below fall_height_ratio of its initial height above the terrain,
+///      or tilted more than fall_tilt: status Fell, the run stops if stop_on_fall).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "walk/sim/controller.hpp"
+#include "walk/sim/csv_log.hpp"
+#include "walk/sim/push.hpp"
+#include "walk/sim/robot.hpp"
+#include "walk/sim/sensors.hpp"
+#include "walk/sim/world.hpp"
+
+namespace walk::sim {
+
+/// Run parameters.
+struct SimulationConfig {
+  /// Simulated duration [s] (> 0).
+  double duration = 5.0;
+  /// Controller rate [Hz] (> 0); 1/rate must be a whole number of time steps.
+  double control_rate = 1000.0;
+  /// Log rate [Hz] (> 0); 1/rate must be a whole number of time steps.
+  double log_rate = 1000.0;
+  /// Divergence limits: body distance from the origin [m], speed [m/s], angular speed [rad/s].
+  double max_position = 1.0e3;
+  double max_velocity = 1.0e2;
+  double max_angular_velocity = 1.0e3;
+  /// Fall: base origin height above the terrain below this fraction of the initial height
+  /// (0 disables) ...
+  double fall_height_ratio = 0.5;
+  /// ... or base z axis tilted from vertical by more than this angle [rad] (floating base).
+  double fall_tilt = 1.0;
+  /// Stop the run when the robot falls.
+  bool stop_on_fall = true;
+};
+
+/// Throws walk::Error naming the field when a parameter is out of range.
+void validate(const SimulationConfig& config, double time_step);
+
+/// How a run ended.
+enum class RunStatus { Completed, Fell, Diverged, ControllerFailed };
+std::string runStatusName(RunStatus status);
+
+/// Summary of a run.
+struct RunResult {
+  RunStatus status = RunStatus::Completed;
+  std::string message;          ///< why it stopped early (empty when completed)
+  bool fell = false;            ///< the robot fell (even if the run continued)
+  double fall_time = -1.0;      ///< time of the fall [s], -1 if it did not fall
+  double simulated_time = 0.0;  ///< [s]
+  std::int64_t steps = 0;
+  double wall_time = 0.0;          ///< [s]
+  double real_time_factor = 0.0;   ///< simulated_time / wall_time
+  std::int64_t solver_messages = 0;  ///< ODE solver warnings while stepping
+  Eigen::Vector3d final_base_position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d final_com = Eigen::Vector3d::Zero();
+};
+
+/// Everything a run is made of.
+struct SimulationSetup {
+  WorldConfig world;
+  RobotConfig robot;
+  ImuConfig imu;
+  std::vector<Push> pushes;
+  SimulationConfig run;
+  std::uint64_t seed = 1;
+};
+
+/// One simulation run. Not copyable.
+class Simulation {
+ public:
+  /// Builds world, robot and sensors and resets the controller on the first sample.
+  /// Throws walk::Error for invalid settings (naming the field) or an unknown push link.
+  Simulation(const SimulationSetup& setup, std::unique_ptr<Controller> controller);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  World& world() { return *world_; }
+  Robot& robot() { return *robot_; }
+  Controller& controller() { return *controller_; }
+  const SimulationSetup& setup() const { return setup_; }
+  /// Sensor data of the last control tick.
+  const SensorData& sensors() const { return sensors_; }
+
+  /// Advances one step (see the file comment). Returns false when the run must stop
+  /// (status() tells why). Never throws; logs to `log` if not null.
+  bool step(CsvLog* log = nullptr);
+  /// Steps until the duration or a stop; `progress(fraction)` is called every 1000 steps.
+  RunResult run(CsvLog* log = nullptr, const std::function<void(double)>& progress = {});
+
+  RunStatus status() const { return result_.status; }
+  const RunResult& result() const { return result_; }
+  /// Steps of the whole run: round(duration / h).
+  std::int64_t totalSteps() const { return total_steps_; }
+
+ private:
+  SimulationSetup setup_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<Robot> robot_;
+  std::unique_ptr<Sensors> sensor_reader_;
+  std::unique_ptr<Controller> controller_;
+  SensorData sensors_;
+  JointCommand command_;
+  std::vector<int> push_links_;
+  std::vector<std::int64_t> push_begin_, push_end_;
+  std::int64_t control_steps_ = 1, log_steps_ = 1, total_steps_ = 0;
+  double initial_height_ = 0.0;
+  RunResult result_;
+  bool stopped_ = false;
+};
+
+}  // namespace walk::sim

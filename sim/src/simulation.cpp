@@ -1,0 +1,206 @@
+#include "walk/sim/simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "walk/core/error.hpp"
+
+namespace walk::sim {
+
+std::string runStatusName(RunStatus status) {
+  switch (status) {
+    case RunStatus::Completed: return "completed";
+    case RunStatus::Fell: return "fell";
+    case RunStatus::Diverged: return "diverged";
+    case RunStatus::ControllerFailed: return "controller_failed";
+  }
+  return "?";
+}
+
+namespace {
+
+void require(bool ok, const std::string& field, const std::string& expected, double got) {
+  if (ok) return;
+  std::ostringstream s;
+  s << field << ": expected " << expected << ", got " << got;
+  throw Error(s.str());
+}
+
+// Whole number of steps in `period`, or an error naming the field.
+std::int64_t wholeSteps(double period, double h, const std::string& field) {
+  const double k = period / h;
+  const double r = std::round(k);
+  if (!(r >= 1.0) || std::abs(k - r) > 1e-6 * r) {
+    std::ostringstream s;
+    s << field << ": 1/rate = " << period << " s must be a whole number (>= 1) of time steps h = "
+      << h << " s";
+    throw Error(s.str());
+  }
+  return static_cast<std::int64_t>(r);
+}
+
+}  // namespace
+
+void validate(const SimulationConfig& c, double h) {
+  require(c.duration > 0 && std::isfinite(c.duration), "duration", "a number > 0", c.duration);
+  require(c.control_rate > 0 && std::isfinite(c.control_rate), "controller.rate", "a number > 0",
+          c.control_rate);
+  require(c.log_rate > 0 && std::isfinite(c.log_rate), "log.rate", "a number > 0", c.log_rate);
+  require(c.max_position > 0, "divergence.max_position", "a number > 0", c.max_position);
+  require(c.max_velocity > 0, "divergence.max_velocity", "a number > 0", c.max_velocity);
+  require(c.max_angular_velocity > 0, "divergence.max_angular_velocity", "a number > 0",
+          c.max_angular_velocity);
+  require(c.fall_height_ratio >= 0 && c.fall_height_ratio < 1, "fall.height_ratio",
+          "a number in [0, 1)", c.fall_height_ratio);
+  require(c.fall_tilt > 0, "fall.tilt", "a number > 0", c.fall_tilt);
+  wholeSteps(1.0 / c.control_rate, h, "controller.rate");
+  wholeSteps(1.0 / c.log_rate, h, "log.rate");
+}
+
+Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller> controller)
+    : setup_(setup), controller_(std::move(controller)) {
+  if (!controller_) throw Error("Simulation: no controller given");
+  validate(setup.world);
+  const double h = setup.world.time_step;
+  validate(setup.run, h);
+  control_steps_ = wholeSteps(1.0 / setup.run.control_rate, h, "controller.rate");
+  log_steps_ = wholeSteps(1.0 / setup.run.log_rate, h, "log.rate");
+  total_steps_ = static_cast<std::int64_t>(std::llround(setup.run.duration / h));
+
+  world_ = std::make_unique<World>(setup.world);
+  robot_ = std::make_unique<Robot>(*world_, setup.robot);
+  sensor_reader_ = std::make_unique<Sensors>(*robot_, setup.imu, setup.seed);
+  sensor_reader_->resize(sensors_);
+
+  for (std::size_t i = 0; i < setup.pushes.size(); ++i) {
+    const Push& p = setup.pushes[i];
+    const std::string field = "disturbances[" + std::to_string(i) + "]";
+    require(p.magnitude >= 0 && std::isfinite(p.magnitude), field + ".magnitude",
+            "a number >= 0", p.magnitude);
+    require(p.start >= 0 && std::isfinite(p.start), field + ".start", "a number >= 0", p.start);
+    require(p.duration > 0 && std::isfinite(p.duration), field + ".duration", "a number > 0",
+            p.duration);
+    require(p.direction.norm() > 0 && p.direction.allFinite(), field + ".direction",
+            "a non-zero vector, |direction| =", p.direction.norm());
+    push_links_.push_back(p.link.empty() ? 0 : robot_->linkIndex(p.link));
+    push_begin_.push_back(std::llround(p.start / h));
+    push_end_.push_back(std::llround((p.start + p.duration) / h));
+  }
+
+  const Eigen::Vector3d b = robot_->basePose().translation();
+  initial_height_ = b.z() - world_->terrainHeight(b.x(), b.y());
+
+  sensor_reader_->read(0.0, sensors_);
+  ControllerContext context;
+  context.robot = robot_.get();
+  context.control_period = static_cast<double>(control_steps_) * h;
+  context.time_step = h;
+  context.urdf = setup.robot.urdf;
+  controller_->reset(context, sensors_);
+  command_ = JointCommand::zero(robot_->jointPositions());
+}
+
+Simulation::~Simulation() {
+  // The controller may refer to the robot; the robot must go before its world.
+  controller_.reset();
+  sensor_reader_.reset();
+  robot_.reset();
+  world_.reset();
+}
+
+bool Simulation::step(CsvLog* log) {
+  if (stopped_) return false;
+  const std::int64_t k = world_->stepCount();
+  if (k >= total_steps_) {
+    stopped_ = true;
+    return false;
+  }
+  const double t = world_->time();
+  const bool control_tick = k % control_steps_ == 0;
+  const bool log_tick = log && k % log_steps_ == 0;
+  if (control_tick || log_tick) sensor_reader_->read(t, sensors_);
+  if (control_tick) {
+    if (controller_->update(sensors_, command_) != ControlStatus::Ok) {
+      result_.status = RunStatus::ControllerFailed;
+      result_.message = "controller '" + controller_->name() + "' failed at t = " +
+                        std::to_string(t) + " s: " + controller_->failureMessage();
+      stopped_ = true;
+      return false;
+    }
+    robot_->setCommand(command_);
+  }
+  if (log_tick) log->write(sensors_, controller_->references());
+
+  for (std::size_t i = 0; i < push_links_.size(); ++i) {
+    if (k >= push_begin_[i] && k < push_end_[i]) {
+      robot_->addForce(push_links_[i], setup_.pushes[i].force(), setup_.pushes[i].point);
+    }
+  }
+  world_->step();
+
+  // Divergence.
+  std::string what;
+  if (!robot_->stateIsSane(setup_.run.max_position, setup_.run.max_velocity,
+                           setup_.run.max_angular_velocity, &what)) {
+    result_.status = RunStatus::Diverged;
+    std::ostringstream s;
+    s << "simulation diverged at t = " << world_->time() << " s (step " << world_->stepCount()
+      << "): " << what
+      << "; try a smaller time step, softer contacts or lower gains";
+    result_.message = s.str();
+    stopped_ = true;
+    return false;
+  }
+  // Fall.
+  if (!result_.fell && setup_.robot.base == BaseType::Floating) {
+    const Eigen::Isometry3d base = robot_->basePose();
+    const Eigen::Vector3d p = base.translation();
+    const double height = p.z() - world_->terrainHeight(p.x(), p.y());
+    const double tilt = std::acos(std::clamp(base.linear()(2, 2), -1.0, 1.0));
+    const bool low = setup_.run.fall_height_ratio > 0 &&
+                     height < setup_.run.fall_height_ratio * initial_height_;
+    if (low || tilt > setup_.run.fall_tilt) {
+      result_.fell = true;
+      result_.fall_time = world_->time();
+      if (setup_.run.stop_on_fall) {
+        result_.status = RunStatus::Fell;
+        std::ostringstream s;
+        s << "robot fell at t = " << world_->time() << " s (base height " << height
+          << " m, tilt " << tilt << " rad)";
+        result_.message = s.str();
+        stopped_ = true;
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+RunResult Simulation::run(CsvLog* log, const std::function<void(double)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::int64_t steps0 = world_->stepCount();
+  while (step(log)) {
+    if (progress && world_->stepCount() % 1000 == 0) {
+      progress(static_cast<double>(world_->stepCount()) / static_cast<double>(total_steps_));
+    }
+  }
+  // Final row at the end time.
+  if (log && result_.status == RunStatus::Completed && world_->stepCount() % log_steps_ == 0) {
+    sensor_reader_->read(world_->time(), sensors_);
+    log->write(sensors_, controller_->references());
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  result_.wall_time += std::chrono::duration<double>(t1 - t0).count();
+  result_.steps = world_->stepCount();
+  result_.simulated_time = world_->time();
+  result_.real_time_factor =
+      result_.wall_time > 0 ? result_.simulated_time / result_.wall_time : 0.0;
+  (void)steps0;
+  result_.solver_messages = world_->solverMessages();
+  result_.final_base_position = robot_->basePose().translation();
+  result_.final_com = robot_->centerOfMass();
+  return result_;
+}
+
+}  // namespace walk::sim
