@@ -342,6 +342,33 @@ TEST(ConfigErrors, FailAtAKeyUsesItsLine) {
   EXPECT_CONTAINS(msg, "test.yaml:2:8: key 'upper': must be >= lower (2)");
 }
 
+TEST(ConfigNode, KeyPathsAndOptionalValues) {
+  const ConfigNode r = doc(
+                           "plan:\n  steps:\n    - {position: [1, 2, 3]}\n    - {position: [4, 5, 6]}\n"
+                           "horizon: ~\nsamples: 12\n")
+                           .root();
+  EXPECT_EQ(r.at("plan.steps[1].position").as<Eigen::Vector3d>(), Eigen::Vector3d(4, 5, 6));
+  EXPECT_EQ(r.at("plan.steps[1].position").path(), "plan.steps[1].position");
+  EXPECT_EQ(r.at("plan.steps[1].position").line(), 4);
+  EXPECT_FALSE(r.find("plan.steps[2].position").has_value());
+  EXPECT_FALSE(r.find("plan.stepz").has_value());
+  EXPECT_CONTAINS(errorOf([&] { r.at("plan.steps[0].yaw"); }),
+                  "missing required key 'plan.steps[0].yaw'");
+  EXPECT_CONTAINS(errorOf([&] { r.at("plan.steps[7]"); }), "index 7 out of range");
+  r.at("plan.steps[0].position").ignoreAll();
+  // std::optional: null is "not set", a value is read as usual, absent keeps the default.
+  std::optional<int> horizon = 5, samples, absent = 3;
+  r.optional("horizon", horizon);
+  r.optional("samples", samples);
+  r.optional("absent", absent);
+  EXPECT_FALSE(horizon.has_value());
+  EXPECT_EQ(samples, 12);
+  EXPECT_EQ(absent, 3);
+  EXPECT_NO_THROW(r.finish());
+  EXPECT_CONTAINS(errorOf([&] { r.required<std::optional<int>>("nothing"); }),
+                  "(expected an integer or null)");
+}
+
 // ---- YAML features ----------------------------------------------------------------------------
 
 TEST(ConfigNode, TagsBlockScalarsAnchorsAndMergeKeys) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <random>
 #include <regex>
 #include <stdexcept>
@@ -259,6 +260,18 @@ plan:
   w.write("copied_plan", original.root().child("plan"));
   const ConfigNode c = ConfigFile::parse(w.str(), "w.yaml").root().child("copied_plan");
   EXPECT_EQ(c.child("steps")[0].required<Eigen::Vector3d>("position"), Eigen::Vector3d(0, -0.1, 0));
+}
+
+TEST(ConfigWriter, OptionalValuesWriteNullWhenEmpty) {
+  ConfigWriter w;
+  w.write("unset", std::optional<double>()).write("set", std::optional<double>(0.25));
+  const ConfigNode r = ConfigFile::parse(w.str(), "o.yaml").root();
+  EXPECT_TRUE(r.child("unset").isNull());
+  std::optional<double> unset = 1.0, set;
+  r.optional("unset", unset);
+  r.optional("set", set);
+  EXPECT_FALSE(unset.has_value());
+  EXPECT_EQ(set, 0.25);
 }
 
 TEST(ConfigWriter, MisuseIsALogicError) {

@@ -17,6 +17,8 @@ using detail::ConfigAccess;
 using detail::ConfigEntry;
 using detail::ConfigTree;
 using detail::ConfigValue;
+using detail::parseKeyPath;
+using detail::PathToken;
 
 namespace {
 
@@ -188,12 +190,23 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
-// One step of an override key path: a map key or a list index.
-struct PathToken {
-  bool is_index = false;
-  std::string key;
-  std::size_t index = 0;
-};
+std::string kindWords(const ConfigValue& v) {
+  switch (v.kind) {
+    case ConfigNode::Kind::Null:
+      return "empty";
+    case ConfigNode::Kind::Scalar:
+      return "a scalar ('" + v.scalar + "')";
+    case ConfigNode::Kind::Sequence:
+      return "a list";
+    case ConfigNode::Kind::Map:
+      return "a map";
+  }
+  return "?";
+}
+
+}  // namespace
+
+namespace detail {
 
 std::vector<PathToken> parseKeyPath(const std::string& path, const std::string& what) {
   std::vector<PathToken> tokens;
@@ -232,21 +245,7 @@ std::vector<PathToken> parseKeyPath(const std::string& path, const std::string& 
   return tokens;
 }
 
-std::string kindWords(const ConfigValue& v) {
-  switch (v.kind) {
-    case ConfigNode::Kind::Null:
-      return "empty";
-    case ConfigNode::Kind::Scalar:
-      return "a scalar ('" + v.scalar + "')";
-    case ConfigNode::Kind::Sequence:
-      return "a list";
-    case ConfigNode::Kind::Map:
-      return "a map";
-  }
-  return "?";
-}
-
-}  // namespace
+}  // namespace detail
 
 ConfigFile ConfigFile::parse(const std::string& text, const std::string& source_name) {
   ConfigFile file;

@@ -363,6 +363,28 @@ ConfigNode ConfigNode::operator[](std::size_t i) const {
   return ConfigNode(tree_, v, path_ + "[" + std::to_string(i) + "]");
 }
 
+ConfigNode ConfigNode::at(const std::string& key_path) const {
+  ConfigNode node = *this;
+  for (const auto& t : detail::parseKeyPath(key_path, location())) {
+    node = t.is_index ? node[t.index] : node.child(t.key);
+  }
+  return node;
+}
+
+std::optional<ConfigNode> ConfigNode::find(const std::string& key_path) const {
+  ConfigNode node = *this;
+  for (const auto& t : detail::parseKeyPath(key_path, location())) {
+    if (t.is_index) {
+      if (!node.isSequence() || t.index >= node.size()) return std::nullopt;
+      node = node[t.index];
+    } else {
+      if (!node.isMap() || !node.has(t.key)) return std::nullopt;
+      node = node.child(t.key);
+    }
+  }
+  return node;
+}
+
 std::vector<ConfigNode> ConfigNode::elements() const {
   expectSequence();
   std::vector<ConfigNode> out;

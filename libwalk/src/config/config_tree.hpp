@@ -64,6 +64,16 @@ struct ConfigAccess {
   static const std::shared_ptr<ConfigTree>& tree(const ConfigNode& node) { return node.tree_; }
 };
 
+/// One step of a key path such as "plan.steps[3].position": a map key or a list index.
+struct PathToken {
+  bool is_index = false;
+  std::string key;
+  std::size_t index = 0;
+};
+
+/// Splits a key path into its steps; walk::Error prefixed by `what` if malformed.
+std::vector<PathToken> parseKeyPath(const std::string& path, const std::string& what);
+
 /// Deep copy (positions and sources kept, consumption flags cleared).
 std::unique_ptr<ConfigValue> cloneValue(const ConfigValue& value, int source_offset = 0);
 /// Block-style YAML text of a value (a map at the top: its entries at indent 0).

@@ -318,6 +318,8 @@ void ConfigWriter::valueNode(const ConfigNode& node) {
   *s = std::move(*detail::cloneValue(*detail::ConfigAccess::value(node)));
 }
 
+void ConfigWriter::valueNull() { impl_->slot()->kind = Kind::Null; }
+
 ConfigWriter& ConfigWriter::beginMap(const std::string& key) {
   key_(key);
   return beginMap();

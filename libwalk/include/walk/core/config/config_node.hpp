@@ -56,6 +56,10 @@ struct IsStdVector : std::false_type {};
 template <class U, class A>
 struct IsStdVector<std::vector<U, A>> : std::true_type {};
 template <class T>
+struct IsStdOptional : std::false_type {};
+template <class U>
+struct IsStdOptional<std::optional<U>> : std::true_type {};
+template <class T>
 struct IsStdArray : std::false_type {};
 template <class U, std::size_t N>
 struct IsStdArray<std::array<U, N>> : std::true_type {};
@@ -114,6 +118,11 @@ class ConfigNode {
   std::optional<ConfigNode> optionalChild(const std::string& key) const;
   /// Element i of a list (consumed); error if this is not a list or i is out of range.
   ConfigNode operator[](std::size_t i) const;
+  /// The node at a relative key path such as "steps[3].position" (each step consumed like
+  /// child() / operator[]); error naming the first missing key or bad index.
+  ConfigNode at(const std::string& key_path) const;
+  /// The node at a relative key path if every step exists (steps consumed), else nullopt.
+  std::optional<ConfigNode> find(const std::string& key_path) const;
   /// All elements of a list (all consumed); error if this is not a list.
   std::vector<ConfigNode> elements() const;
   /// Marks `key` and its whole subtree as consumed without reading it (if present).
@@ -125,7 +134,8 @@ class ConfigNode {
   //
   // Supported T: double, float, bool, integers, std::string, Eigen vectors (from a list of
   // numbers, fixed size checked), Eigen matrices (from a list of rows), std::vector<U>,
-  // std::array<U, N>, std::map<std::string, U> (U any supported type), and any struct with
+  // std::array<U, N>, std::map<std::string, U>, std::optional<U> (null -> std::nullopt; for
+  // a parameter that may be left unset) (U any supported type), and any struct with
   // `void load(const walk::ConfigNode&, T&)` found by argument-dependent lookup (from a map).
   // `check` applies to every number read (default: finite numbers only).
 
@@ -323,6 +333,15 @@ void ConfigNode::read(T& out, const NumberCheck& check) const {
       result.emplace(key, std::move(element));
     }
     out = std::move(result);
+  } else if constexpr (detail::IsStdOptional<T>::value) {
+    if (isNull()) {
+      touch();
+      out.reset();
+    } else {
+      typename T::value_type element{};
+      read(element, check);
+      out = std::move(element);
+    }
   } else if constexpr (std::is_same_v<T, ConfigNode>) {
     touch();
     out = *this;
@@ -363,6 +382,8 @@ std::string ConfigNode::describe(const NumberCheck& check) {
     }
   } else if constexpr (detail::IsStdVector<T>::value || detail::IsStdArray<T>::value) {
     return "a list";
+  } else if constexpr (detail::IsStdOptional<T>::value) {
+    return describe<typename T::value_type>(check) + " or null";
   } else {
     return "a map";
   }

@@ -34,7 +34,7 @@ namespace walk {
 /// The top level is a map. write(key, v) adds a key to the innermost open map; item(v) adds
 /// an element to the innermost open list. Supported values: double, float, bool, integers,
 /// strings, Eigen vectors (a flow list) and matrices (a list of rows), std::vector, std::array,
-/// std::map<std::string, U>, a ConfigNode (copied subtree), and structs with
+/// std::map<std::string, U>, std::optional<U> (null when empty), a ConfigNode (copied subtree), and structs with
 /// `void save(walk::ConfigWriter&, const T&)` found by argument-dependent lookup (written as a
 /// nested map: save() calls write() for each member). Misuse (write() inside a list, end()
 /// with nothing open, str() with a map or list still open) throws std::logic_error.
@@ -86,6 +86,7 @@ class ConfigWriter {
   void valueBool(bool v);
   void valueString(std::string_view v);
   void valueNode(const ConfigNode& node);
+  void valueNull();
 
   /// Writes one value into the pending slot (after key_() in a map, or as a list element).
   template <class T>
@@ -124,6 +125,12 @@ void ConfigWriter::value_(const T& value) {
     valueString(std::string_view(value));
   } else if constexpr (std::is_same_v<T, ConfigNode>) {
     valueNode(value);
+  } else if constexpr (detail::IsStdOptional<T>::value) {
+    if (value) {
+      value_(*value);
+    } else {
+      valueNull();
+    }
   } else if constexpr (detail::kIsEigenDense<T>) {
     if constexpr (T::RowsAtCompileTime == 1 || T::ColsAtCompileTime == 1) {
       beginList();
