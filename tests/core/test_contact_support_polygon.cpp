@@ -200,6 +200,24 @@ TEST(SupportPolygon, DegenerateHulls) {
   EXPECT_GT((A * Eigen::Vector2d(1.0, 1.5) - b).maxCoeff(), 0.1);
 }
 
+TEST(SupportPolygon, RoundedCollinearPointsGiveTheSegment) {
+  // points on the line y = 0.3 x + 0.1, rounded to double: a segment, not a sliver polygon
+  std::mt19937 rng(63);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::Matrix2Xd pts(2, 20);
+  for (int i = 0; i < 20; ++i) {
+    const double x = u(rng);
+    pts.col(i) = Eigen::Vector2d(x, 0.3 * x + 0.1);
+  }
+  walk::SupportPolygon poly;
+  ASSERT_TRUE(poly.compute(pts));
+  ASSERT_EQ(poly.size(), 2);
+  const double xmin = pts.row(0).minCoeff(), xmax = pts.row(0).maxCoeff();
+  EXPECT_NEAR(std::min(poly.vertex(0).x(), poly.vertex(1).x()), xmin, 1e-15);
+  EXPECT_NEAR(std::max(poly.vertex(0).x(), poly.vertex(1).x()), xmax, 1e-15);
+  EXPECT_EQ(poly.area(), 0.0);
+}
+
 TEST(SupportPolygon, RejectsNonFiniteAndOverCapacity) {
   walk::SupportPolygon poly(4);
   Eigen::Matrix2Xd pts = Eigen::Matrix2Xd::Zero(2, 3);

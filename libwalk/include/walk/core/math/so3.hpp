@@ -8,6 +8,7 @@
 /// Both use Taylor series near theta = 0; so3Log goes through the unit quaternion of R, which is
 /// well conditioned near theta = pi (where the axis from the antisymmetric part of R is not).
 /// At exactly theta = pi both w and -w are valid logarithms; either may be returned.
+/// These are pure functions without a status: non-finite input gives non-finite output.
 
 #include <Eigen/Core>
 
