@@ -1,0 +1,120 @@
+#include "walk/planners/walking_pattern.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "walk/planners/zmp_reference.hpp"
+
+namespace walk {
+
+namespace {
+
+CartTableModel cartTable(const FootstepPlan& plan) {
+  CartTableConfig config;
+  config.com_height = plan.com_height;
+  config.sample_period = plan.sample_period;
+  config.gravity = plan.gravity;
+  return CartTableModel(config);
+}
+
+PreviewControlConfig previewConfig(const FootstepPlan& plan) {
+  PreviewControlConfig config;
+  config.qe = plan.weights.qe;
+  config.qx = plan.weights.qx;
+  config.r = plan.weights.r;
+  config.preview_samples = plan.previewSamples();
+  return config;
+}
+
+const FootstepPlan& validated(const FootstepPlan& plan) {
+  validate(plan);
+  return plan;
+}
+
+}  // namespace
+
+void WalkingPattern::resize(Eigen::Index n) {
+  time.resize(n);
+  com_position.resize(3, n);
+  com_velocity.resize(3, n);
+  com_acceleration.resize(3, n);
+  zmp_reference.resize(2, n);
+  zmp.resize(2, n);
+  jerk_x.resize(n);
+  jerk_y.resize(n);
+  foot_pose[0].resize(4, n);
+  foot_pose[1].resize(4, n);
+  support.resize(static_cast<std::size_t>(n));
+}
+
+ZmpErrorStats zmpErrorStats(const WalkingPattern& pattern) {
+  ZmpErrorStats stats;
+  const Eigen::Index n = pattern.size();
+  if (n == 0) return stats;
+  double sum = 0.0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Eigen::Vector2d e = pattern.zmp.col(k) - pattern.zmp_reference.col(k);
+    stats.max = std::max(stats.max, e.norm());
+    stats.max_x = std::max(stats.max_x, std::abs(e.x()));
+    stats.max_y = std::max(stats.max_y, std::abs(e.y()));
+    sum += e.squaredNorm();
+  }
+  stats.rms = std::sqrt(sum / static_cast<double>(n));
+  return stats;
+}
+
+WalkingPatternGenerator::WalkingPatternGenerator(const FootstepPlan& plan)
+    : plan_(validated(plan)),
+      schedule_(plan_),
+      feet_(schedule_, plan_.swing_height),
+      controller_(cartTable(plan_), previewConfig(plan_)) {
+  const Eigen::Index n = schedule_.sampleCount(plan_.sample_period);
+  pattern_.resize(n);
+  for (int axis = 0; axis < 2; ++axis) {
+    reference_[axis].resize(n);
+    sums_[axis].resize(n);
+    states_[axis].resize(3, n);
+    zmp_[axis].resize(n);
+  }
+}
+
+void WalkingPatternGenerator::trackAxes() {
+  const Eigen::Index n = pattern_.size();
+  const double t = plan_.sample_period;
+  for (Eigen::Index k = 0; k < n; ++k) pattern_.time(k) = static_cast<double>(k) * t;
+  sampleZmpReference(schedule_, t, pattern_.zmp_reference, pattern_.support.data());
+  Eigen::VectorXd* jerk[2] = {&pattern_.jerk_x, &pattern_.jerk_y};
+  for (int axis = 0; axis < 2; ++axis) {
+    // Relative to the initial reference (see the file comment).
+    const double origin = pattern_.zmp_reference(axis, 0);
+    reference_[axis] = pattern_.zmp_reference.row(axis).transpose().array() - origin;
+    controller_.previewSums(reference_[axis], sums_[axis]);
+    controller_.track(reference_[axis], sums_[axis], Eigen::Vector3d::Zero(), states_[axis],
+                      zmp_[axis], *jerk[axis]);
+    pattern_.com_position.row(axis) = states_[axis].row(0).array() + origin;
+    pattern_.com_velocity.row(axis) = states_[axis].row(1);
+    pattern_.com_acceleration.row(axis) = states_[axis].row(2);
+    pattern_.zmp.row(axis) = zmp_[axis].transpose().array() + origin;
+  }
+  pattern_.com_position.row(2).setConstant(plan_.com_height);
+  pattern_.com_velocity.row(2).setZero();
+  pattern_.com_acceleration.row(2).setZero();
+}
+
+void WalkingPatternGenerator::generateCom() { trackAxes(); }
+
+void WalkingPatternGenerator::generate() {
+  trackAxes();
+  const Eigen::Index n = pattern_.size();
+  int phase = 0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const double t = pattern_.time(k);
+    phase = schedule_.phaseAt(t, phase);
+    for (int foot = 0; foot < 2; ++foot) {
+      const FootState s = feet_.evaluate(foot, phase, t);
+      pattern_.foot_pose[foot].col(k) << s.position, s.yaw;
+    }
+  }
+}
+
+}  // namespace walk
