@@ -1,0 +1,20 @@
+#pragma once
+/// \file
+/// The JSON summary of a run (what walk-sim writes next to the CSV log).
+///
+/// Keys: scenario, name, robot, seed, status (completed | fell | diverged | controller_failed),
+/// fell, fall_time, message, duration (simulated, s), steps, time_step, control_rate,
+/// wall_time (s), real_time_factor, solver_messages, final_base_position, final_com, log.
+
+#include <string>
+
+#include "walk/sim/scenario.hpp"
+#include "walk/sim/simulation.hpp"
+
+namespace walk::sim {
+
+/// The summary as JSON text (pretty-printed, keys in the order above).
+std::string summaryJson(const Scenario& scenario, const RunResult& result,
+                        const std::string& log_path);
+
+}  // namespace walk::sim

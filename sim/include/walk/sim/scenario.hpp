@@ -1,0 +1,89 @@
+#pragma once
+/// \file
+/// Scenario files: everything a walk-sim run is made of, loaded strictly from YAML.
+///
+/// \code{.yaml}
+///   name: biped_stand_hold            # optional, names the run in the summary
+///   duration: 3.0                     # required [s] (> 0)
+///   seed: 1                           # optional, sensor noise (overridden by --seed)
+///   robot:
+///     urdf: models/robots/biped.urdf  # required; relative paths: scenario folder, then walk data
+///     base: floating                  # floating | fixed
+///     posture: nominal                # optional named posture (joints and base height)
+///     base_position: [0, 0, 0.93]     # optional [m]; default (0, 0, posture base height)
+///     base_rpy: [0, 0, 0]             # optional [rad]
+///     base_linear_velocity: [0, 0, 0] # optional [m/s], world
+///     base_angular_velocity: [0, 0, 0]
+///     joints: {r_knee: 0.8}           # optional: map by name (over the posture) or a full list
+///     feet: [r_sole, l_sole]          # foot force/torque sensors (link names)
+///     actuation: servo                # servo | torque
+///   world: {time_step: 0.001, gravity: [0, 0, -9.81], method: dantzig, iterations: 8,
+///           joint_erp: 0.2, joint_cfm: 1e-10,
+///           contact: {stiffness: 5e5, damping: 2e3, friction: 0.8, max_contacts: 4}}
+///   terrain: {type: plane, height: 0}  # + slope_angle, slope_direction | stair_* | rough_*
+///   sensors: {imu: {link: imu, position: [0, 0, 0], rpy: [0, 0, 0], gyro_noise: 0,
+///                   gyro_bias: 0, accel_noise: 0, accel_bias: 0}}
+///   controller: {type: hold, rate: 1000, config: {kp: 300, kd: 10}}
+///   log: {rate: 1000}
+///   fall: {height_ratio: 0.5, tilt: 1.0, stop: true}
+///   divergence: {max_position: 1000, max_velocity: 100, max_angular_velocity: 1000}
+///   disturbances:
+///     - {type: push, link: pelvis, point: [0, 0, 0], direction: [1, 0, 0], magnitude: 60,
+///        start: 1.0, duration: 0.1}
+/// \endcode
+///
+/// Every key is checked: unknown keys, missing required keys, wrong types and out-of-range
+/// values throw walk::Error naming the file, line and key path (e.g. "robot.urdf").
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "walk/core/config/config_file.hpp"
+#include "walk/sim/controller.hpp"
+#include "walk/sim/simulation.hpp"
+
+namespace walk::sim {
+
+/// A named posture of a robot: joint positions and the base height that puts it on z = 0.
+struct Posture {
+  Eigen::VectorXd q;         ///< joint positions (n x 1) [rad or m]
+  double base_height = 0.0;  ///< base link origin height above the ground [m]
+};
+
+/// Finds a posture by name ("nominal") for the URDF at the given absolute path; returns
+/// std::nullopt when it does not know it. Programs supply one (walk-sim uses walk::models).
+using PostureResolver =
+    std::function<std::optional<Posture>(const std::string& name, const std::string& urdf)>;
+
+/// A loaded scenario: the run setup and its controller, ready for Simulation.
+struct Scenario {
+  std::string path;              ///< scenario file
+  std::string name;              ///< scenario name (file stem if not given)
+  SimulationSetup setup;         ///< world, robot, sensors, disturbances, run settings, seed
+  std::string controller_type;   ///< controller.type
+  std::unique_ptr<Controller> controller;  ///< built from controller.config
+  std::optional<ConfigNode> controller_config;  ///< controller.config as given (if any)
+  std::string source_yaml;       ///< the document as read, with overrides applied
+};
+
+/// Loads a scenario file strictly. `overrides` ("key.path=value") are applied first;
+/// controllers are built from `registry`; `postures` resolves robot.posture.
+Scenario loadScenario(const std::string& path, const ControllerRegistry& registry,
+                      const PostureResolver& postures = {},
+                      const std::vector<std::string>& overrides = {});
+
+/// Scenario text (not a file) for tests; `source` names it in errors and relative robot paths
+/// are resolved against `directory`.
+Scenario parseScenario(const std::string& yaml, const std::string& source,
+                       const std::string& directory, const ControllerRegistry& registry,
+                       const PostureResolver& postures = {},
+                       const std::vector<std::string>& overrides = {});
+
+/// The scenario actually used (every default filled in, resolved paths and joints) as YAML.
+std::string dumpScenario(const Scenario& scenario);
+
+}  // namespace walk::sim

@@ -1,0 +1,344 @@
+#include "walk/sim/scenario.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "urdf_scan.hpp"
+#include "walk/core/config/config_writer.hpp"
+#include "walk/core/data_path.hpp"
+#include "walk/core/error.hpp"
+
+namespace walk::sim {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Resolves a robot path: absolute, then relative to the scenario folder, then shipped data.
+std::string resolveUrdf(const ConfigNode& node, const std::string& value,
+                        const std::string& directory) {
+  const fs::path p(value);
+  if (p.is_absolute()) {
+    if (!fs::exists(p)) node.fail("robot file '" + value + "' does not exist");
+    return value;
+  }
+  const fs::path local = fs::path(directory) / p;
+  if (fs::exists(local)) return fs::absolute(local).lexically_normal().string();
+  try {
+    return dataPath(value);
+  } catch (const Error& e) {
+    node.fail("robot file '" + value + "' not found next to the scenario (" + local.string() +
+              ") nor in the walk data folders (" + e.what() + ")");
+  }
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void loadContact(const ConfigNode& n, ContactConfig& c) {
+  n.optional("stiffness", c.stiffness, NumberCheck::positive());
+  n.optional("damping", c.damping, NumberCheck::nonNegative());
+  n.optional("friction", c.friction, NumberCheck::nonNegative());
+  n.optional("max_contacts", c.max_contacts, NumberCheck::between(1, 64));
+}
+
+void loadWorld(const ConfigNode& n, WorldConfig& w) {
+  n.expectMap();
+  n.optional("time_step", w.time_step, NumberCheck::positive());
+  n.optional("gravity", w.gravity);
+  n.optionalChoice<StepMethod>("method", w.method,
+                               {{"dantzig", StepMethod::Dantzig},
+                                {"quickstep", StepMethod::QuickStep}});
+  n.optional("iterations", w.iterations, NumberCheck::atLeast(1));
+  n.optional("joint_erp", w.joint_erp, NumberCheck::between(0, 1));
+  n.optional("joint_cfm", w.joint_cfm, NumberCheck::nonNegative());
+  if (auto c = n.optionalChild("contact")) {
+    c->expectMap();
+    loadContact(*c, w.contact);
+  }
+}
+
+void loadTerrain(const ConfigNode& n, TerrainConfig& t) {
+  n.expectMap();
+  n.optionalChoice<TerrainType>("type", t.type,
+                                {{"plane", TerrainType::Plane},
+                                 {"slope", TerrainType::Slope},
+                                 {"stairs", TerrainType::Stairs},
+                                 {"rough", TerrainType::Rough}});
+  n.optional("height", t.height);
+  switch (t.type) {
+    case TerrainType::Plane: break;
+    case TerrainType::Slope:
+      n.optional("slope_angle", t.slope_angle, NumberCheck::between(-1.57, 1.57));
+      n.optional("slope_direction", t.slope_direction);
+      break;
+    case TerrainType::Stairs:
+      n.optional("stair_start", t.stair_start);
+      n.optional("stair_rise", t.stair_rise, NumberCheck::positive());
+      n.optional("stair_run", t.stair_run, NumberCheck::positive());
+      n.optional("stair_count", t.stair_count, NumberCheck::atLeast(1));
+      n.optional("stair_landing", t.stair_landing, NumberCheck::positive());
+      n.optional("stair_width", t.stair_width, NumberCheck::positive());
+      break;
+    case TerrainType::Rough:
+      n.optional("rough_cell", t.rough_cell, NumberCheck::positive());
+      n.optional("rough_extent", t.rough_extent, NumberCheck::positive());
+      n.optional("rough_amplitude", t.rough_amplitude, NumberCheck::nonNegative());
+      n.optional("rough_seed", t.rough_seed);
+      break;
+  }
+}
+
+void loadImu(const ConfigNode& n, ImuConfig& c) {
+  n.expectMap();
+  n.optional("link", c.link);
+  n.optional("position", c.position);
+  n.optional("rpy", c.rpy);
+  n.optional("gyro_noise", c.gyro_noise, NumberCheck::nonNegative());
+  n.optional("gyro_bias", c.gyro_bias, NumberCheck::nonNegative());
+  n.optional("accel_noise", c.accel_noise, NumberCheck::nonNegative());
+  n.optional("accel_bias", c.accel_bias, NumberCheck::nonNegative());
+}
+
+void loadPush(const ConfigNode& n, Push& p) {
+  n.expectMap();
+  n.choice("type", {"push"});
+  n.optional("link", p.link);
+  n.optional("point", p.point);
+  n.required("direction", p.direction);
+  if (p.direction.norm() == 0.0) n.fail("direction", "expected a non-zero vector");
+  n.required("magnitude", p.magnitude, NumberCheck::nonNegative());
+  n.required("start", p.start, NumberCheck::nonNegative());
+  n.required("duration", p.duration, NumberCheck::positive());
+}
+
+void loadRobot(const ConfigNode& n, const std::string& directory, const PostureResolver& postures,
+               RobotConfig& r) {
+  n.expectMap();
+  const ConfigNode urdf_node = n.child("urdf");
+  r.urdf = resolveUrdf(urdf_node, urdf_node.as<std::string>(), directory);
+  n.optionalChoice<BaseType>("base", r.base,
+                             {{"floating", BaseType::Floating}, {"fixed", BaseType::Fixed}});
+  n.optionalChoice<ActuatorMode>("actuation", r.actuation,
+                                 {{"servo", ActuatorMode::Servo}, {"torque", ActuatorMode::Torque}});
+  // Joint order of the URDF (document order), for joints given by name.
+  const std::vector<std::string> names = detail::scanUrdf(readText(r.urdf), r.urdf).joint_order;
+  const Eigen::Index nq = static_cast<Eigen::Index>(names.size());
+  r.q = Eigen::VectorXd::Zero(nq);
+  double base_height = 0.0;
+  if (auto p = n.optionalChild("posture")) {
+    const std::string name = p->as<std::string>();
+    std::optional<Posture> posture;
+    if (postures) posture = postures(name, r.urdf);
+    if (!posture) p->fail("unknown posture '" + name + "' for robot " + r.urdf);
+    if (posture->q.size() != nq) {
+      p->fail("posture '" + name + "' has " + std::to_string(posture->q.size()) +
+              " joints, the robot " + std::to_string(nq));
+    }
+    r.q = posture->q;
+    base_height = posture->base_height;
+  }
+  if (auto j = n.optionalChild("joints")) {
+    if (j->isSequence()) {
+      Eigen::VectorXd q;
+      j->read(q);
+      if (q.size() != nq) {
+        j->fail("expected a list of " + std::to_string(nq) + " joint positions, got " +
+                std::to_string(q.size()));
+      }
+      r.q = q;
+    } else {
+      j->expectMap();
+      for (const std::string& key : j->keys()) {
+        const auto it = std::find(names.begin(), names.end(), key);
+        if (it == names.end()) j->fail(key, "the robot has no joint '" + key + "'");
+        r.q[it - names.begin()] = j->required<double>(key);
+      }
+    }
+  }
+  Eigen::Vector3d position(0, 0, base_height), rpy = Eigen::Vector3d::Zero();
+  n.optional("base_position", position);
+  n.optional("base_rpy", rpy);
+  r.base_pose = Eigen::Isometry3d::Identity();
+  r.base_pose.translation() = position;
+  r.base_pose.linear() = rotationFromRpy(rpy);
+  n.optional("base_linear_velocity", r.base_linear_velocity);
+  n.optional("base_angular_velocity", r.base_angular_velocity);
+  n.optional("feet", r.feet);
+  r.qd = Eigen::VectorXd::Zero(nq);
+}
+
+Scenario loadFrom(ConfigFile& file, const std::string& source, const std::string& directory,
+                  const ControllerRegistry& registry, const PostureResolver& postures,
+                  const std::vector<std::string>& overrides) {
+  file.applyOverrides(overrides);
+  const ConfigNode root = file.root();
+  root.expectMap();
+  Scenario s;
+  s.path = source;
+  s.name = fs::path(source).stem().string();
+  root.optional("name", s.name);
+  SimulationSetup& setup = s.setup;
+  root.required("duration", setup.run.duration, NumberCheck::positive());
+  root.optional("seed", setup.seed);
+  loadRobot(root.child("robot"), directory, postures, setup.robot);
+  if (auto w = root.optionalChild("world")) loadWorld(*w, setup.world);
+  if (auto t = root.optionalChild("terrain")) loadTerrain(*t, setup.world.terrain);
+  if (auto sn = root.optionalChild("sensors")) {
+    sn->expectMap();
+    if (auto imu = sn->optionalChild("imu")) loadImu(*imu, setup.imu);
+  }
+  if (auto l = root.optionalChild("log")) {
+    l->expectMap();
+    l->optional("rate", setup.run.log_rate, NumberCheck::positive());
+  }
+  if (auto f = root.optionalChild("fall")) {
+    f->expectMap();
+    f->optional("height_ratio", setup.run.fall_height_ratio, NumberCheck::between(0, 0.999));
+    f->optional("tilt", setup.run.fall_tilt, NumberCheck::positive());
+    f->optional("stop", setup.run.stop_on_fall);
+  }
+  if (auto d = root.optionalChild("divergence")) {
+    d->expectMap();
+    d->optional("max_position", setup.run.max_position, NumberCheck::positive());
+    d->optional("max_velocity", setup.run.max_velocity, NumberCheck::positive());
+    d->optional("max_angular_velocity", setup.run.max_angular_velocity, NumberCheck::positive());
+  }
+  if (auto d = root.optionalChild("disturbances")) {
+    d->expectSequence();
+    for (const ConfigNode& e : d->elements()) {
+      Push p;
+      loadPush(e, p);
+      setup.pushes.push_back(p);
+    }
+  }
+  const ConfigNode c = root.child("controller");
+  c.expectMap();
+  s.controller_type = c.required<std::string>("type");
+  c.optional("rate", setup.run.control_rate, NumberCheck::positive());
+  if (!registry.has(s.controller_type)) {
+    std::string known;
+    for (const auto& name : registry.names()) known += (known.empty() ? "" : ", ") + name;
+    c.fail("type", "unknown controller '" + s.controller_type + "' (known: " + known + ")");
+  }
+  if (auto cc = c.optionalChild("config")) {
+    s.controller_config = *cc;
+    s.controller = registry.create(s.controller_type, *cc);
+  } else {
+    s.controller = registry.create(s.controller_type, ConfigFile::parse("{}", "<empty>").root());
+  }
+  file.finish();  // every key read: reject the unknown ones
+  // Cross-field checks with the key paths of the fields.
+  validate(setup.world);
+  validate(setup.run, setup.world.time_step);
+  s.source_yaml = file.toYaml();
+  return s;
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path, const ControllerRegistry& registry,
+                      const PostureResolver& postures,
+                      const std::vector<std::string>& overrides) {
+  ConfigFile file = ConfigFile::load(path);
+  const std::string directory = fs::path(path).parent_path().string();
+  try {
+    return loadFrom(file, path, directory.empty() ? "." : directory, registry, postures,
+                    overrides);
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    if (what.find(path) != std::string::npos) throw;
+    throw Error(path + ": " + what);
+  }
+}
+
+Scenario parseScenario(const std::string& yaml, const std::string& source,
+                       const std::string& directory, const ControllerRegistry& registry,
+                       const PostureResolver& postures,
+                       const std::vector<std::string>& overrides) {
+  ConfigFile file = ConfigFile::parse(yaml, source);
+  try {
+    return loadFrom(file, source, directory, registry, postures, overrides);
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    if (what.find(source) != std::string::npos) throw;
+    throw Error(source + ": " + what);
+  }
+}
+
+std::string dumpScenario(const Scenario& s) {
+  const SimulationSetup& u = s.setup;
+  ConfigWriter w;
+  w.comment("scenario actually used (" + s.path + "), every default filled in");
+  w.write("name", s.name).write("duration", u.run.duration).write("seed", u.seed);
+  w.beginMap("robot");
+  w.write("urdf", u.robot.urdf);
+  w.write("base", std::string(u.robot.base == BaseType::Floating ? "floating" : "fixed"));
+  w.write("base_position", Eigen::Vector3d(u.robot.base_pose.translation()));
+  const Eigen::Matrix3d R = u.robot.base_pose.linear();
+  w.write("base_rpy", Eigen::Vector3d(std::atan2(R(2, 1), R(2, 2)), -std::asin(R(2, 0)),
+                                      std::atan2(R(1, 0), R(0, 0))));
+  w.write("base_linear_velocity", u.robot.base_linear_velocity);
+  w.write("base_angular_velocity", u.robot.base_angular_velocity);
+  w.write("joints", u.robot.q);
+  w.write("feet", u.robot.feet);
+  w.write("actuation", actuatorModeName(u.robot.actuation));
+  w.end();
+  w.beginMap("world");
+  w.write("time_step", u.world.time_step).write("gravity", u.world.gravity);
+  w.write("method", stepMethodName(u.world.method)).write("iterations", u.world.iterations);
+  w.write("joint_erp", u.world.joint_erp).write("joint_cfm", u.world.joint_cfm);
+  w.beginMap("contact");
+  w.write("stiffness", u.world.contact.stiffness).write("damping", u.world.contact.damping);
+  w.write("friction", u.world.contact.friction);
+  w.write("max_contacts", u.world.contact.max_contacts);
+  w.end();
+  w.end();
+  const TerrainConfig& t = u.world.terrain;
+  w.beginMap("terrain");
+  w.write("type", terrainTypeName(t.type)).write("height", t.height);
+  if (t.type == TerrainType::Slope) {
+    w.write("slope_angle", t.slope_angle).write("slope_direction", t.slope_direction);
+  } else if (t.type == TerrainType::Stairs) {
+    w.write("stair_start", t.stair_start).write("stair_rise", t.stair_rise);
+    w.write("stair_run", t.stair_run).write("stair_count", t.stair_count);
+    w.write("stair_landing", t.stair_landing).write("stair_width", t.stair_width);
+  } else if (t.type == TerrainType::Rough) {
+    w.write("rough_cell", t.rough_cell).write("rough_extent", t.rough_extent);
+    w.write("rough_amplitude", t.rough_amplitude).write("rough_seed", t.rough_seed);
+  }
+  w.end();
+  w.beginMap("sensors").beginMap("imu");
+  w.write("link", u.imu.link).write("position", u.imu.position).write("rpy", u.imu.rpy);
+  w.write("gyro_noise", u.imu.gyro_noise).write("gyro_bias", u.imu.gyro_bias);
+  w.write("accel_noise", u.imu.accel_noise).write("accel_bias", u.imu.accel_bias);
+  w.end().end();
+  w.beginMap("controller");
+  w.write("type", s.controller_type).write("rate", u.run.control_rate);
+  if (s.controller_config) w.write("config", *s.controller_config);
+  w.end();
+  w.beginMap("log").write("rate", u.run.log_rate).end();
+  w.beginMap("fall");
+  w.write("height_ratio", u.run.fall_height_ratio).write("tilt", u.run.fall_tilt);
+  w.write("stop", u.run.stop_on_fall);
+  w.end();
+  w.beginMap("divergence");
+  w.write("max_position", u.run.max_position).write("max_velocity", u.run.max_velocity);
+  w.write("max_angular_velocity", u.run.max_angular_velocity);
+  w.end();
+  w.beginList("disturbances");
+  for (const Push& p : u.pushes) {
+    w.beginMap().write("type", std::string("push")).write("link", p.link).write("point", p.point);
+    w.write("direction", p.direction).write("magnitude", p.magnitude);
+    w.write("start", p.start).write("duration", p.duration).end();
+  }
+  w.end();
+  return w.str();
+}
+
+}  // namespace walk::sim
