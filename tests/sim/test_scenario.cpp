@@ -1,0 +1,208 @@
+// Scenario files: the shipped ones load and run reproducibly; bad ones give errors that name
+// the key; an exploding setup is stopped by the divergence check.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sim/sim_test_support.hpp"
+#include "walk/core/error.hpp"
+#include "walk/models/robots.hpp"
+#include "walk/sim/csv_log.hpp"
+#include "walk/sim/scenario.hpp"
+#include "walk/sim/simulation.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using walk::sim::ControllerRegistry;
+
+std::optional<walk::sim::Posture> postures(const std::string& name, const std::string& urdf) {
+  if (name != "nominal") return std::nullopt;
+  if (fs::equivalent(urdf, walk::robots::bipedUrdfPath())) {
+    return walk::sim::Posture{walk::robots::bipedNominalStance(),
+                              walk::robots::bipedNominalBaseHeight()};
+  }
+  if (fs::equivalent(urdf, walk::robots::quadrupedUrdfPath())) {
+    return walk::sim::Posture{walk::robots::quadrupedNominalStance(),
+                              walk::robots::quadrupedNominalBaseHeight()};
+  }
+  return std::nullopt;
+}
+
+std::string scenarioPath(const std::string& name) {
+  return std::string(WALK_SOURCE_DIR) + "/sim/scenarios/" + name;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("walk_sim_test_" + name);
+  fs::create_directories(p);
+  return p;
+}
+
+// Runs a scenario with its log; returns the log text.
+std::string runLogged(const std::string& file, const std::vector<std::string>& overrides,
+                      const fs::path& csv) {
+  auto scenario = walk::sim::loadScenario(file, ControllerRegistry::withBuiltins(), &postures,
+                                          overrides);
+  walk::sim::Simulation sim(scenario.setup, std::move(scenario.controller));
+  walk::sim::CsvLog log(csv.string(), sim.robot().jointNames(), sim.robot().feet(),
+                        sim.controller().referenceNames());
+  const auto result = sim.run(&log);
+  log.close();
+  EXPECT_EQ(result.status, walk::sim::RunStatus::Completed) << result.message;
+  return readFile(csv.string());
+}
+
+TEST(Scenario, ShippedScenariosLoad) {
+  for (const char* name :
+       {"biped_stand_hold.yaml", "quadruped_stand_hold.yaml", "biped_push_hold.yaml"}) {
+    auto s = walk::sim::loadScenario(scenarioPath(name), ControllerRegistry::withBuiltins(),
+                                     &postures);
+    EXPECT_EQ(s.controller_type, "hold") << name;
+    EXPECT_EQ(s.setup.robot.q.size(), 12) << name;
+    EXPECT_GT(s.setup.robot.base_pose.translation().z(), 0.2) << name;
+    // The dump reloads to the same setup.
+    const fs::path dir = scratch("dump");
+    const fs::path dumped = dir / name;
+    std::ofstream(dumped) << walk::sim::dumpScenario(s);
+    auto again = walk::sim::loadScenario(dumped.string(), ControllerRegistry::withBuiltins());
+    EXPECT_EQ(again.setup.robot.q, s.setup.robot.q);
+    EXPECT_EQ(again.setup.robot.base_pose.matrix(), s.setup.robot.base_pose.matrix());
+    EXPECT_EQ(again.setup.pushes.size(), s.setup.pushes.size());
+    EXPECT_EQ(again.setup.run.duration, s.setup.run.duration);
+  }
+  auto push = walk::sim::loadScenario(scenarioPath("biped_push_hold.yaml"),
+                                      ControllerRegistry::withBuiltins(), &postures);
+  ASSERT_EQ(push.setup.pushes.size(), 1u);
+  EXPECT_EQ(push.setup.pushes[0].magnitude, 60.0);
+}
+
+TEST(Scenario, TwoRunsWithOneSeedGiveByteIdenticalLogs) {
+  const fs::path dir = scratch("repro");
+  const std::vector<std::string> shorter = {"duration=0.4"};
+  const std::string file = scenarioPath("biped_push_hold.yaml");
+  const std::vector<std::string> with_push = {"duration=0.4", "disturbances[0].start=0.1"};
+  const std::string a = runLogged(file, with_push, dir / "a.csv");
+  const std::string b = runLogged(file, with_push, dir / "b.csv");
+  EXPECT_GT(a.size(), 10000u);
+  EXPECT_TRUE(a == b) << "logs differ";
+  // Another seed changes the noisy IMU columns (and nothing else would make them equal).
+  std::vector<std::string> other = with_push;
+  other.push_back("seed=2");
+  const std::string c = runLogged(file, other, dir / "c.csv");
+  EXPECT_NE(a, c);
+  const std::string q = runLogged(scenarioPath("quadruped_stand_hold.yaml"), shorter, dir / "q1.csv");
+  EXPECT_EQ(q, runLogged(scenarioPath("quadruped_stand_hold.yaml"), shorter, dir / "q2.csv"));
+}
+
+// Error text of loading a scenario text, "" if it loads.
+std::string loadError(const std::string& yaml, const std::string& dir = WALK_SOURCE_DIR) {
+  try {
+    walk::sim::parseScenario(yaml, "bad.yaml", dir, ControllerRegistry::withBuiltins(),
+                             &postures);
+  } catch (const walk::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kGood = R"(
+duration: 1.0
+robot: {urdf: models/robots/quadruped.urdf, posture: nominal, feet: [FR_foot]}
+controller: {type: hold, config: {kp: 100, kd: 2}}
+)";
+
+TEST(Scenario, BadScenariosNameTheKey) {
+  EXPECT_EQ(loadError(kGood), "");
+  auto contains = [](const std::string& error, const std::string& part) {
+    return error.find(part) != std::string::npos;
+  };
+  // Unknown key (typo), at the top level and inside a section.
+  std::string e = loadError(std::string(kGood) + "durration: 2\n");
+  EXPECT_TRUE(contains(e, "durration")) << e;
+  e = loadError(std::string(kGood) + "world: {time_stepp: 0.001}\n");
+  EXPECT_TRUE(contains(e, "world.time_stepp")) << e;
+  e = loadError(R"(
+duration: 1.0
+robot: {urdf: models/robots/quadruped.urdf}
+controller: {type: hold, config: {kp: 100, kdd: 2}}
+)");
+  EXPECT_TRUE(contains(e, "controller.config.kdd")) << e;
+  // Missing robot file.
+  e = loadError(R"(
+duration: 1.0
+robot: {urdf: models/robots/no_such_robot.urdf}
+controller: {type: passive}
+)");
+  EXPECT_TRUE(contains(e, "robot.urdf")) << e;
+  EXPECT_TRUE(contains(e, "no_such_robot.urdf")) << e;
+  // Negative duration.
+  e = loadError(R"(
+duration: -1.0
+robot: {urdf: models/robots/quadruped.urdf}
+controller: {type: passive}
+)");
+  EXPECT_TRUE(contains(e, "duration")) << e;
+  EXPECT_TRUE(contains(e, "-1")) << e;
+  // Missing required key, wrong type, unknown controller, unknown joint, rate mismatch.
+  e = loadError("robot: {urdf: models/robots/quadruped.urdf}\ncontroller: {type: passive}\n");
+  EXPECT_TRUE(contains(e, "duration")) << e;
+  e = loadError(std::string(kGood) + "seed: many\n");
+  EXPECT_TRUE(contains(e, "seed")) << e;
+  e = loadError(R"(
+duration: 1.0
+robot: {urdf: models/robots/quadruped.urdf}
+controller: {type: dance}
+)");
+  EXPECT_TRUE(contains(e, "controller.type")) << e;
+  EXPECT_TRUE(contains(e, "hold")) << e;
+  e = loadError(R"(
+duration: 1.0
+robot: {urdf: models/robots/quadruped.urdf, joints: {FR_kneee: 0.3}}
+controller: {type: passive}
+)");
+  EXPECT_TRUE(contains(e, "robot.joints.FR_kneee")) << e;
+  e = loadError(std::string(kGood) + "log: {rate: 300}\n");
+  EXPECT_TRUE(contains(e, "log.rate")) << e;
+  e = loadError(std::string(kGood) +
+                "disturbances: [{type: push, direction: [0, 0, 0], magnitude: 1, start: 0, "
+                "duration: 1}]\n");
+  EXPECT_TRUE(contains(e, "disturbances[0].direction")) << e;
+}
+
+TEST(Scenario, ExplodingSetupIsStoppedByTheDivergenceCheck) {
+  // A light pendulum on an explicit (torque-mode) PD far too stiff for the step: h sqrt(kp/I)
+  // = 1e-3 sqrt(1e7 / 0.51) >> 2, so the joint oscillation grows without bound.
+  const fs::path dir = scratch("diverge");
+  std::ofstream(dir / "pendulum.urdf") << walk::sim::test::pendulumUrdf(2.0, 0.5, 0.01);
+  const std::string yaml = R"(
+duration: 2.0
+robot: {urdf: pendulum.urdf, base: fixed, base_position: [0, 0, 2], joints: [0.1],
+        actuation: torque}
+controller: {type: hold, config: {kp: 1.0e7, kd: 0}}
+)";
+  auto s = walk::sim::parseScenario(yaml, "diverge.yaml", dir.string(),
+                                    ControllerRegistry::withBuiltins());
+  s.setup.robot.q[0] = 0.1;
+  walk::sim::Simulation sim(s.setup, std::move(s.controller));
+  // Start away from the held posture: the hold target is the first sample, so nudge it.
+  Eigen::VectorXd q(1);
+  q << 0.2;
+  sim.robot().setState(s.setup.robot.base_pose, q);
+  const auto result = sim.run();
+  EXPECT_EQ(result.status, walk::sim::RunStatus::Diverged);
+  EXPECT_NE(result.message.find("diverged"), std::string::npos) << result.message;
+  EXPECT_NE(result.message.find("bob"), std::string::npos) << result.message;
+  EXPECT_LT(result.simulated_time, 2.0);
+}
+
+}  // namespace
