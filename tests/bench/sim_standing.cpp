@@ -1,0 +1,65 @@
+// Real-time factor of the shipped robots standing under `hold` at 1 kHz with logging on.
+//
+//   bench_sim_standing            (counter real_time_factor = simulated s per wall-clock s)
+//
+// Goal: at least 100x on one core. Each iteration simulates 1 s (1000 steps, control and log
+// at 1 kHz) of the shipped standing scenario, with the Dantzig (exact LCP) solver the
+// scenarios use and with QuickStep (8 sweeps) for comparison.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "walk/models/robots.hpp"
+#include "walk/sim/csv_log.hpp"
+#include "walk/sim/scenario.hpp"
+#include "walk/sim/simulation.hpp"
+
+namespace {
+
+std::optional<walk::sim::Posture> postures(const std::string& name, const std::string& urdf) {
+  namespace fs = std::filesystem;
+  if (name != "nominal") return std::nullopt;
+  if (fs::equivalent(urdf, walk::robots::bipedUrdfPath())) {
+    return walk::sim::Posture{walk::robots::bipedNominalStance(),
+                              walk::robots::bipedNominalBaseHeight()};
+  }
+  return walk::sim::Posture{walk::robots::quadrupedNominalStance(),
+                            walk::robots::quadrupedNominalBaseHeight()};
+}
+
+void standing(benchmark::State& state, const char* scenario, const char* method) {
+  const std::string path = std::string(WALK_SOURCE_DIR) + "/sim/scenarios/" + scenario;
+  const std::string csv =
+      (std::filesystem::temp_directory_path() / "walk_bench_sim_standing.csv").string();
+  double simulated = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto s = walk::sim::loadScenario(path, walk::sim::ControllerRegistry::withBuiltins(),
+                                     &postures, {"duration=1.0", std::string("world.method=") + method});
+    walk::sim::Simulation sim(s.setup, std::move(s.controller));
+    walk::sim::CsvLog log(csv, sim.robot().jointNames(), sim.robot().feet(),
+                          sim.controller().referenceNames());
+    state.ResumeTiming();
+    const auto result = sim.run(&log);
+    log.close();
+    simulated += result.simulated_time;
+    if (result.status != walk::sim::RunStatus::Completed) {
+      state.SkipWithError(result.message.c_str());
+      break;
+    }
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(standing, biped_dantzig, "biped_stand_hold.yaml", "dantzig")
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(standing, quadruped_dantzig, "quadruped_stand_hold.yaml", "dantzig")
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(standing, biped_quickstep, "biped_stand_hold.yaml", "quickstep")
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(standing, quadruped_quickstep, "quadruped_stand_hold.yaml", "quickstep")
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+BENCHMARK_MAIN();
