@@ -1,0 +1,261 @@
+// walk-pattern: walking pattern of a footstep plan by ZMP preview control.
+//
+//   walk-pattern [PLAN.yaml] [--out FILE] [--format csv|json] [--dump-plan]
+//                [--set key.path=value]...
+//
+// Without PLAN.yaml the built-in default plan is used (planners/plans/default.yaml holds the
+// same plan). Every plan parameter can be overridden with --set (e.g. --set
+// timing.single_support=0.7, --set steps[0].position=[0.25,-0.1]) or --key.path=value.
+// Output: CSV of the sampled pattern or a JSON summary, to FILE ("-" for stdout); a one-line
+// summary goes to stdout (stderr when the output itself goes to stdout). Exit status 0 on
+// success, 1 on a plan or output error, 2 on a command-line error; one message on stderr.
+
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "walk/core/error.hpp"
+#include "walk/planners/footstep_plan.hpp"
+#include "walk/planners/walking_pattern.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: walk-pattern [PLAN.yaml] [--out FILE] [--format csv|json] [--dump-plan]\n"
+    "                    [--set key.path=value]... [--help]\n"
+    "\n"
+    "Generates the walking pattern (CoM, ZMP, feet, support phase) of a footstep plan by\n"
+    "ZMP preview control of the cart-table model.\n"
+    "\n"
+    "  PLAN.yaml            footstep plan (default: the built-in plan, 10 steps of 0.2 m)\n"
+    "  --out FILE           write the output to FILE ('-' for stdout)\n"
+    "  --format csv|json    CSV of every sample (default) or a JSON summary\n"
+    "  --dump-plan          print the plan actually used (after overrides) as YAML and exit\n"
+    "  --set key.path=value override a plan parameter (repeatable), e.g.\n"
+    "                       --set timing.single_support=0.7 --set com_height=0.75\n"
+    "                       --set steps[2].position=[0.6,-0.1]; also --key.path=value\n"
+    "  --help               this text\n";
+
+struct UsageError {
+  std::string message;
+};
+
+struct Options {
+  std::string plan;
+  std::string out;
+  std::string format = "csv";
+  bool dump_plan = false;
+  std::vector<std::string> overrides;
+};
+
+Options parse(int argc, char** argv, bool& help) {
+  Options o;
+  help = false;
+  auto value = [&](int& i, const std::string& flag) -> std::string {
+    if (i + 1 >= argc) throw UsageError{"option " + flag + " needs a value"};
+    return argv[++i];
+  };
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      help = true;
+    } else if (a == "--out" || a == "-o") {
+      o.out = value(i, a);
+    } else if (a.rfind("--out=", 0) == 0) {
+      o.out = a.substr(6);
+    } else if (a == "--format") {
+      o.format = value(i, a);
+    } else if (a.rfind("--format=", 0) == 0) {
+      o.format = a.substr(9);
+    } else if (a == "--dump-plan") {
+      o.dump_plan = true;
+    } else if (a == "--set") {
+      o.overrides.push_back(value(i, a));
+    } else if (a.rfind("--set=", 0) == 0) {
+      o.overrides.push_back(a.substr(6));
+    } else if (a.size() > 2 && a.rfind("--", 0) == 0 && a.find('=') != std::string::npos) {
+      o.overrides.push_back(a.substr(2));  // --key.path=value
+    } else if (a.size() > 1 && a[0] == '-' && a != "-") {
+      throw UsageError{"unknown option '" + a + "'"};
+    } else if (o.plan.empty()) {
+      o.plan = a;
+    } else {
+      throw UsageError{"more than one plan file given ('" + o.plan + "' and '" + a + "')"};
+    }
+  }
+  if (o.format != "csv" && o.format != "json") {
+    throw UsageError{"--format: expected 'csv' or 'json', got '" + o.format + "'"};
+  }
+  for (const std::string& s : o.overrides) {
+    if (s.find('=') == std::string::npos) {
+      throw UsageError{"--set: expected key.path=value, got '" + s + "'"};
+    }
+  }
+  return o;
+}
+
+// Appends the shortest text that reads back to the same double.
+void append(std::string& out, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
+  out.append(buf, r.ptr);
+}
+
+std::string csv(const walk::WalkingPattern& p) {
+  std::string out;
+  out.reserve(static_cast<std::size_t>(p.size()) * 260 + 256);
+  out +=
+      "t,com_x,com_y,com_z,com_vx,com_vy,com_vz,com_ax,com_ay,com_az,zmp_ref_x,zmp_ref_y,"
+      "zmp_x,zmp_y,right_x,right_y,right_z,right_yaw,left_x,left_y,left_z,left_yaw,support\n";
+  for (Eigen::Index k = 0; k < p.size(); ++k) {
+    append(out, p.time(k));
+    auto col = [&](const auto& m) {
+      for (Eigen::Index i = 0; i < m.rows(); ++i) {
+        out += ',';
+        append(out, m(i, k));
+      }
+    };
+    col(p.com_position);
+    col(p.com_velocity);
+    col(p.com_acceleration);
+    col(p.zmp_reference);
+    col(p.zmp);
+    col(p.foot_pose[0]);
+    col(p.foot_pose[1]);
+    out += ',';
+    out += walk::supportName(p.support[static_cast<std::size_t>(k)]);
+    out += '\n';
+  }
+  return out;
+}
+
+std::string jsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof(buf), "\\u%04x", c);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string json(const walk::WalkingPatternGenerator& g, const std::string& source) {
+  const walk::WalkingPattern& p = g.pattern();
+  const walk::ZmpErrorStats e = walk::zmpErrorStats(p);
+  const Eigen::Index last = p.size() - 1;
+  std::string out = "{\n";
+  auto field = [&](const char* key, double v, bool comma = true) {
+    out += "  \"";
+    out += key;
+    out += "\": ";
+    append(out, v);
+    out += comma ? ",\n" : "\n";
+  };
+  out += "  \"plan\": " + jsonString(source) + ",\n";
+  field("steps", static_cast<double>(g.plan().steps.size()));
+  field("duration", g.schedule().duration());
+  field("samples", static_cast<double>(p.size()));
+  field("sample_period", g.plan().sample_period);
+  field("preview_samples", g.plan().previewSamples());
+  out += "  \"gains\": {\"integral\": ";
+  append(out, g.controller().gains().integral);
+  out += ", \"state\": [";
+  for (int i = 0; i < 3; ++i) {
+    if (i) out += ", ";
+    append(out, g.controller().gains().state(i));
+  }
+  out += "]},\n";
+  out += "  \"zmp_error\": {\"max\": ";
+  append(out, e.max);
+  out += ", \"rms\": ";
+  append(out, e.rms);
+  out += ", \"max_x\": ";
+  append(out, e.max_x);
+  out += ", \"max_y\": ";
+  append(out, e.max_y);
+  out += "},\n";
+  out += "  \"com_final\": [";
+  append(out, p.com_position(0, last));
+  out += ", ";
+  append(out, p.com_position(1, last));
+  out += ", ";
+  append(out, p.com_position(2, last));
+  out += "],\n  \"zmp_reference_final\": [";
+  append(out, p.zmp_reference(0, last));
+  out += ", ";
+  append(out, p.zmp_reference(1, last));
+  out += "]\n}\n";
+  return out;
+}
+
+void writeOutput(const std::string& path, const std::string& text) {
+  if (path == "-") {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    std::fflush(stdout);
+    return;
+  }
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) {
+    throw walk::Error("--out: cannot open '" + path + "' for writing: " + std::strerror(errno));
+  }
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  const bool closed = std::fclose(f) == 0;
+  if (!ok || !closed) throw walk::Error("--out: cannot write '" + path + "'");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  try {
+    bool help = false;
+    options = parse(argc, argv, help);
+    if (help) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "walk-pattern: %s (see walk-pattern --help)\n", e.message.c_str());
+    return 2;
+  }
+  try {
+    const walk::FootstepPlan plan = walk::loadFootstepPlan(options.plan, options.overrides);
+    if (options.dump_plan) {
+      const std::string yaml = walk::footstepPlanToYaml(plan);
+      writeOutput(options.out.empty() ? "-" : options.out, yaml);
+      return 0;
+    }
+    walk::WalkingPatternGenerator generator(plan);
+    generator.generate();
+    const std::string source = options.plan.empty() ? "<built-in default plan>" : options.plan;
+    if (options.format == "json" && options.out.empty()) options.out = "-";
+    if (!options.out.empty()) {
+      writeOutput(options.out,
+                  options.format == "csv" ? csv(generator.pattern()) : json(generator, source));
+    }
+    const walk::ZmpErrorStats e = walk::zmpErrorStats(generator.pattern());
+    std::FILE* summary = options.out == "-" ? stderr : stdout;
+    std::fprintf(summary,
+                 "walk-pattern: %s: %zu steps, %.3f s, %ld samples (T = %g s, preview %d samples); "
+                 "ZMP error max %.3f mm, rms %.3f mm%s%s\n",
+                 source.c_str(), plan.steps.size(), generator.schedule().duration(),
+                 static_cast<long>(generator.samples()), plan.sample_period,
+                 plan.previewSamples(), 1e3 * e.max, 1e3 * e.rms,
+                 options.out.empty() || options.out == "-" ? "" : "; wrote ",
+                 options.out.empty() || options.out == "-" ? "" : options.out.c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "walk-pattern: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,165 @@
+// walk-pattern, run as a program: exit codes, messages, CSV columns, JSON summary, dump-plan.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <vector>
+
+#include "walk/planners/footstep_plan.hpp"
+#include "walk/planners/walking_pattern.hpp"
+
+namespace {
+
+const std::string kProgram = std::string(WALK_BINARY_DIR) + "/bin/walk-pattern";
+const std::string kScratch = std::string(WALK_BINARY_DIR) + "/test_walk_pattern_cli";
+
+struct ProgramRun {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+ProgramRun run(const std::string& args) {
+  std::system(("mkdir -p '" + kScratch + "'").c_str());
+  const std::string out = kScratch + "/stdout.txt", err = kScratch + "/stderr.txt";
+  const std::string cmd = "'" + kProgram + "' " + args + " >'" + out + "' 2>'" + err + "'";
+  const int raw = std::system(cmd.c_str());
+  ProgramRun r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+std::vector<std::string> split(const std::string& line, char sep) {
+  std::vector<std::string> parts;
+  std::stringstream s(line);
+  std::string part;
+  while (std::getline(s, part, sep)) parts.push_back(part);
+  return parts;
+}
+
+int lines(const std::string& text) {
+  int n = 0;
+  for (char c : text) n += c == '\n';
+  return n;
+}
+
+TEST(WalkPatternCli, DefaultRunPrintsASummary) {
+  const ProgramRun r = run("");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find("10 steps"), std::string::npos) << r.out;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
+TEST(WalkPatternCli, CsvColumnsAndRows) {
+  const std::string file = kScratch + "/default.csv";
+  const ProgramRun r = run("--out '" + file + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream f(file);
+  std::string header;
+  std::getline(f, header);
+  const std::vector<std::string> expected = {
+      "t",        "com_x",     "com_y",     "com_z",     "com_vx",  "com_vy",
+      "com_vz",   "com_ax",    "com_ay",    "com_az",    "zmp_ref_x", "zmp_ref_y",
+      "zmp_x",    "zmp_y",     "right_x",   "right_y",   "right_z", "right_yaw",
+      "left_x",   "left_y",    "left_z",    "left_yaw",  "support"};
+  EXPECT_EQ(split(header, ','), expected);
+  // One row per sample, numbers that read back to the library's pattern.
+  walk::WalkingPatternGenerator generator(walk::defaultFootstepPlan());
+  generator.generate();
+  const walk::WalkingPattern& p = generator.pattern();
+  std::string line;
+  Eigen::Index k = 0;
+  std::set<std::string> supports;
+  while (std::getline(f, line)) {
+    const std::vector<std::string> cells = split(line, ',');
+    ASSERT_EQ(cells.size(), expected.size()) << line;
+    ASSERT_LT(k, p.size());
+    EXPECT_EQ(std::stod(cells[0]), p.time(k));
+    EXPECT_EQ(std::stod(cells[2]), p.com_position(1, k));  // shortest round-trip text
+    EXPECT_EQ(std::stod(cells[13]), p.zmp(1, k));
+    EXPECT_EQ(std::stod(cells[21]), p.foot_pose[1](3, k));
+    supports.insert(cells.back());
+    ++k;
+  }
+  EXPECT_EQ(k, p.size());
+  EXPECT_EQ(supports, (std::set<std::string>{"double", "left", "right"}));
+}
+
+TEST(WalkPatternCli, JsonSummary) {
+  const ProgramRun r = run("--format json --set timing.single_support=0.7");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* key : {"\"zmp_error\"", "\"max\"", "\"rms\"", "\"duration\"", "\"samples\"",
+                          "\"steps\": 10"}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
+  }
+  // The override took effect: 1.6 + 10 (0.2 + 0.7) + 0.2 + 2.0 s.
+  EXPECT_NE(r.out.find("\"samples\": 2561"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("walk-pattern:"), std::string::npos);  // summary on stderr
+}
+
+TEST(WalkPatternCli, DumpPlanRoundTripsAndFilesWork) {
+  const ProgramRun r = run("--dump-plan --set com_height=0.75 --set steps[9].yaw=0.1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string file = kScratch + "/dumped.yaml";
+  std::ofstream(file) << r.out;
+  const walk::FootstepPlan plan = walk::loadFootstepPlan(file);
+  EXPECT_DOUBLE_EQ(plan.com_height, 0.75);
+  EXPECT_DOUBLE_EQ(plan.steps[9].yaw, 0.1);
+  // Running the dumped plan file gives the same CSV as the overrides on the built-in plan.
+  ASSERT_EQ(run("'" + file + "' --out '" + kScratch + "/a.csv'").status, 0);
+  ASSERT_EQ(run("--com_height=0.75 --set steps[9].yaw=0.1 --out '" + kScratch + "/b.csv'").status,
+            0);
+  EXPECT_EQ(slurp(kScratch + "/a.csv"), slurp(kScratch + "/b.csv"));
+  // The shipped default plan file is the built-in default.
+  ASSERT_EQ(run(std::string("'") + WALK_SOURCE_DIR + "/planners/plans/default.yaml' --out '" +
+                kScratch + "/c.csv'").status, 0);
+  ASSERT_EQ(run("--out '" + kScratch + "/d.csv'").status, 0);
+  EXPECT_EQ(slurp(kScratch + "/c.csv"), slurp(kScratch + "/d.csv"));
+}
+
+// Errors: non-zero exit, nothing on stdout, one line on stderr that says what is wrong.
+void expectFailure(const std::string& args, int status, const std::string& detail) {
+  const ProgramRun r = run(args);
+  EXPECT_EQ(r.status, status) << args << "\n" << r.err;
+  EXPECT_TRUE(r.out.empty()) << args << "\n" << r.out;
+  EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(detail), std::string::npos) << args << "\n" << r.err;
+}
+
+TEST(WalkPatternCli, ErrorsExitNonZeroWithOneMessage) {
+  expectFailure("--bogus", 2, "unknown option '--bogus'");
+  expectFailure("--format xml", 2, "--format");
+  expectFailure("--out", 2, "needs a value");
+  expectFailure("a.yaml b.yaml", 2, "more than one plan");
+  expectFailure("--set nonsense", 2, "key.path=value");
+  expectFailure("'" + kScratch + "/no-such-plan.yaml'", 1, "no-such-plan.yaml");
+  expectFailure("--set timing.single_support=-1", 1, "timing.single_support");
+  expectFailure("--set timing.bogus=1", 1, "timing.bogus");
+  expectFailure("--set steps[3].foot=right", 1, "steps[3].foot");
+  expectFailure("--out /nonexistent-dir/x.csv", 1, "/nonexistent-dir/x.csv");
+  std::ofstream(kScratch + "/broken.yaml") << "com_height: [0.8\n";
+  expectFailure("'" + kScratch + "/broken.yaml'", 1, "broken.yaml");
+}
+
+TEST(WalkPatternCli, Help) {
+  const ProgramRun r = run("--help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("usage: walk-pattern"), std::string::npos);
+}
+
+}  // namespace
