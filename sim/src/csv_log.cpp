@@ -24,13 +24,15 @@ CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& joints,
   std::string h = "t,base_x,base_y,base_z,base_qw,base_qx,base_qy,base_qz,base_vx,base_vy,"
                   "base_vz,base_wx,base_wy,base_wz,com_x,com_y,com_z";
   for (const char* p : {"q_", "qd_", "tau_"}) {
-    for (const auto& j : joints) h += "," + std::string(p) + j;
+    for (const auto& j : joints) h.append(",").append(p).append(j);
   }
   for (const auto& f : feet) {
-    for (const char* c : {"_fx", "_fy", "_fz", "_tx", "_ty", "_tz"}) h += "," + f + c;
+    for (const char* c : {"_fx", "_fy", "_fz", "_tx", "_ty", "_tz"}) {
+      h.append(",").append(f).append(c);
+    }
   }
   h += ",zmp_x,zmp_y,zmp_z,imu_gx,imu_gy,imu_gz,imu_ax,imu_ay,imu_az";
-  for (const auto& r : references) h += ",ref_" + r;
+  for (const auto& r : references) h.append(",ref_").append(r);
   buffer_ += h;
   buffer_ += '\n';
 }
