@@ -143,6 +143,35 @@ TEST(ExactDiscretization, MatchesTaylorSeries) {
   EXPECT_LT((Bd - S * B).norm(), 1e-14 * std::max(1.0, (S * B).norm()));
 }
 
+TEST(ExactDiscretization, StructuredExponentialMatchesBlockExponentialInAllRegimes) {
+  // the structured computation against Eigen's expm of the full block [A B; 0 0] T, with 1-norms
+  // from 1e-3 (Pade degree 3) to about 100 (degree 13 with several squarings), including blocks
+  // where B dominates the norm
+  std::mt19937 rng(36);
+  for (double scale : {1e-3, 5e-2, 2e-1, 6e-1, 1.5, 4.0, 20.0}) {
+    for (int trial = 0; trial < 6; ++trial) {
+      const int n = 1 + 3 * trial, m = trial % 4;
+      const double b_scale = (trial % 2 == 0) ? 1.0 : 10.0;
+      const Eigen::MatrixXd A = randomMatrix(rng, n, n, 1.0 / std::sqrt(double(n)));
+      const Eigen::MatrixXd B = randomMatrix(rng, n, m, b_scale);
+      const double T = scale;
+      Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + m, n + m);
+      M.topLeftCorner(n, n) = A * T;
+      M.topRightCorner(n, m) = B * T;
+      const Eigen::MatrixXd E = M.exp();
+      walk::ExactDiscretizer<> d(n, m);
+      Eigen::MatrixXd Ad(n, n), Bd(n, m);
+      ASSERT_TRUE(d.discretize(A, B, T, Ad, Bd));
+      EXPECT_LT(relativeError(Ad, E.topLeftCorner(n, n)), 1e-12 * std::max(1.0, M.norm()))
+          << "n " << n << " m " << m << " T " << T;
+      if (m > 0) {
+        EXPECT_LT(relativeError(Bd, E.topRightCorner(n, m)), 1e-12 * std::max(1.0, M.norm()))
+            << "n " << n << " m " << m << " T " << T;
+      }
+    }
+  }
+}
+
 TEST(ExactDiscretization, CartTableClosedForm) {
   // triple integrator (cart-table, input jerk): A_d = [1 T T^2/2; 0 1 T; 0 0 1],
   // B_d = [T^3/6; T^2/2; T] (seed 001)

@@ -11,8 +11,9 @@
 ///
 /// ExactDiscretizer<Nx, Nu> holds the workspace: with fixed Nx, Nu it never allocates; with
 /// Eigen::Dynamic it allocates once in the constructor and discretize() allocates nothing for
-/// moderate sizes (the block matrix products stay under Eigen's stack-allocation limit).
+/// moderate sizes (the matrix products stay under Eigen's stack-allocation limit).
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Core>
@@ -22,20 +23,26 @@
 namespace walk {
 
 /// Workspace and method for exact discretisation of (A, B) with n = Nx states, m = Nu inputs.
+///
+/// The exponential of the block matrix M = [A B; 0 0] T is computed with its structure: every
+/// power is M^k = [Abar^k, Abar^(k-1) Bbar; 0 0] (Abar = A T, Bbar = B T), so the Pade
+/// approximant r(M) = (V - U)^-1 (V + U) is block upper triangular with
+///   r_11 = (V_A - U_A)^-1 (V_A + U_A),   r_12 = 2 (V_A - U_A)^-1 W_A Bbar,
+/// where U_A = Abar W_A and V_A are the odd and even Pade parts of Abar; the degree and the
+/// scaling 2^-s are chosen from the 1-norm of the whole block, and squaring uses
+/// [E_11 E_12; 0 I]^2 = [E_11^2, E_11 E_12 + E_12]. This is the same approximant as the
+/// (n + m) x (n + m) scaling-and-squaring method at the cost of n x n products.
 template <int Nx = Eigen::Dynamic, int Nu = Eigen::Dynamic>
 class ExactDiscretizer {
  public:
-  /// Size of the block matrix [A B; 0 0].
-  static constexpr int N = (Nx == Eigen::Dynamic || Nu == Eigen::Dynamic) ? Eigen::Dynamic
-                                                                           : Nx + Nu;
-  using BlockMatrix = Eigen::Matrix<double, N, N>;
+  using StateMatrix = Eigen::Matrix<double, Nx, Nx>;  ///< (n x n)
+  using InputMatrix = Eigen::Matrix<double, Nx, Nu>;  ///< (n x m)
 
   /// n states and m inputs (must equal Nx, Nu when those are fixed).
   explicit ExactDiscretizer(Eigen::Index n = (Nx > 0 ? Nx : 0),
                             Eigen::Index m = (Nu > 0 ? Nu : 0))
-      : n_(n), m_(m), block_(BlockMatrix::Zero(n + m, n + m)),
-        exp_(BlockMatrix::Zero(n + m, n + m)),
-        ws_(n + m) {}
+      : n_(n), m_(m), ws_(n), scaled_B_(InputMatrix::Zero(n, m)),
+        E12_(InputMatrix::Zero(n, m)), tmp12_(InputMatrix::Zero(n, m)) {}
 
   Eigen::Index states() const { return n_; }
   Eigen::Index inputs() const { return m_; }
@@ -52,21 +59,41 @@ class ExactDiscretizer {
     if (A.rows() != n_ || A.cols() != n_ || B.rows() != n_ || B.cols() != m_) return false;
     if (A_d.rows() != n_ || A_d.cols() != n_ || B_d.rows() != n_ || B_d.cols() != m_)
       return false;
-    if (!(T >= 0.0) || !std::isfinite(T)) return false;
-    // [A T, B T; 0 0]; the lower rows stay zero from construction
-    block_.topLeftCorner(n_, n_) = A * T;
-    block_.topRightCorner(n_, m_) = B * T;
-    if (!matrixExponential(block_, exp_, ws_)) return false;
-    A_d = exp_.topLeftCorner(n_, n_);
-    B_d = exp_.topRightCorner(n_, m_);
+    if (!(T >= 0.0) || !std::isfinite(T) || !A.allFinite() || !B.allFinite()) return false;
+    if (n_ == 0) return true;
+    // Abar = A T, Bbar = B T; 1-norm of [Abar Bbar; 0 0] = max column sum of either block
+    ws_.A = A * T;
+    scaled_B_ = B * T;
+    double norm1 = ws_.A.cwiseAbs().colwise().sum().maxCoeff();
+    if (m_ > 0) norm1 = std::max(norm1, scaled_B_.cwiseAbs().colwise().sum().maxCoeff());
+    const int squarings = detail::padeApproximant(norm1, ws_);
+    if (squarings > 0) scaled_B_ *= std::ldexp(1.0, -squarings);
+    // r_12 = 2 (V - U)^-1 W Bbar,  r_11 = (V - U)^-1 (V + U)
+    tmp12_.noalias() = ws_.P * scaled_B_;
+    ws_.Q = ws_.V - ws_.U;
+    ws_.P = ws_.V + ws_.U;
+    ws_.lu.compute(ws_.Q);
+    ws_.A.noalias() = ws_.lu.solve(ws_.P);
+    E12_.noalias() = ws_.lu.solve(tmp12_);
+    E12_ *= 2.0;
+    // [E11 E12; 0 I]^2 = [E11^2, E11 E12 + E12]
+    for (int k = 0; k < squarings; ++k) {
+      tmp12_.noalias() = ws_.A * E12_;
+      E12_ += tmp12_;
+      ws_.P.noalias() = ws_.A * ws_.A;
+      ws_.A = ws_.P;
+    }
+    A_d = ws_.A;
+    B_d = E12_;
     return true;
   }
 
  private:
   Eigen::Index n_, m_;
-  BlockMatrix block_;  ///< (n+m x n+m) [A T, B T; 0 0]
-  BlockMatrix exp_;    ///< (n+m x n+m) its exponential [A_d B_d; 0 I]
-  MatrixExponentialWorkspace<BlockMatrix> ws_;
+  MatrixExponentialWorkspace<StateMatrix> ws_;  ///< n x n Pade workspace
+  InputMatrix scaled_B_;                        ///< (n x m) B T / 2^s
+  InputMatrix E12_;                             ///< (n x m) upper-right block of the exponential
+  InputMatrix tmp12_;                           ///< (n x m) scratch
 };
 
 /// One-off exact discretisation (allocates a workspace for dynamic sizes). Same contract as

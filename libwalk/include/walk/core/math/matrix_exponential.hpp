@@ -36,18 +36,15 @@ struct MatrixExponentialWorkspace {
   Eigen::PartialPivLU<MatrixType> lu;        ///< factorisation of V - U
 };
 
-/// E = e^M using the workspace ws (sized M.rows()). Returns false, leaving E untouched, if M is
-/// not square, does not match the workspace size, or has a non-finite entry.
-template <typename MatrixType, typename Derived, typename DerivedOut>
-bool matrixExponential(const Eigen::MatrixBase<Derived>& M,
-                       const Eigen::MatrixBase<DerivedOut>& E_out,
-                       MatrixExponentialWorkspace<MatrixType>& ws) {
-  auto& E = const_cast<Eigen::MatrixBase<DerivedOut>&>(E_out);
-  const Eigen::Index n = M.rows();
-  if (M.cols() != n || ws.size() != n || E.rows() != n || E.cols() != n) return false;
-  if (!M.allFinite()) return false;
-  if (n == 0) return true;
+namespace detail {
 
+/// Pade part of the scaling-and-squaring method. On entry ws.A holds the matrix X and norm1 is
+/// the 1-norm that selects the degree m (for the block matrix of a discretisation this is the
+/// norm of the whole block). On exit ws.A holds the scaled X_s = X / 2^s, and
+///   ws.P = W = sum_{k odd} b_k X_s^{k-1},   ws.U = X_s W (odd part),   ws.V = sum_{k even} b_k X_s^k,
+/// so that r_m(X_s) = (V - U)^-1 (V + U). Returns s, the number of squarings still to apply.
+template <typename MatrixType>
+int padeApproximant(double norm1, MatrixExponentialWorkspace<MatrixType>& ws) {
   // Pade coefficients b_0..b_m of degree m (numerator; the denominator alternates signs)
   static constexpr double b3[] = {120.0, 60.0, 12.0, 1.0};
   static constexpr double b5[] = {30240.0, 15120.0, 3360.0, 420.0, 30.0, 1.0};
@@ -68,52 +65,63 @@ bool matrixExponential(const Eigen::MatrixBase<Derived>& M,
   constexpr double theta9 = 2.097847961257068e0;
   constexpr double theta13 = 5.371920351148152e0;
 
-  const double norm1 = M.cwiseAbs().colwise().sum().maxCoeff();
+  const Eigen::Index n = ws.A.rows();
   const auto I = MatrixType::Identity(n, n);
   int squarings = 0;
-  ws.A = M;
+  if (norm1 > theta13) {
+    // scale by 2^-s so that the 1-norm is at most theta13
+    squarings = static_cast<int>(std::ceil(std::log2(norm1 / theta13)));
+    ws.A *= std::ldexp(1.0, -squarings);
+  }
   ws.A2.noalias() = ws.A * ws.A;
-  if (norm1 <= theta9) {
-    // U = A sum_{k odd} b_k A^{k-1},  V = sum_{k even} b_k A^k
-    if (norm1 <= theta3) {
-      ws.P = b3[3] * ws.A2 + b3[1] * I;
-      ws.V = b3[2] * ws.A2 + b3[0] * I;
-    } else if (norm1 <= theta5) {
-      ws.A4.noalias() = ws.A2 * ws.A2;
-      ws.P = b5[5] * ws.A4 + b5[3] * ws.A2 + b5[1] * I;
-      ws.V = b5[4] * ws.A4 + b5[2] * ws.A2 + b5[0] * I;
-    } else if (norm1 <= theta7) {
-      ws.A4.noalias() = ws.A2 * ws.A2;
-      ws.A6.noalias() = ws.A4 * ws.A2;
-      ws.P = b7[7] * ws.A6 + b7[5] * ws.A4 + b7[3] * ws.A2 + b7[1] * I;
-      ws.V = b7[6] * ws.A6 + b7[4] * ws.A4 + b7[2] * ws.A2 + b7[0] * I;
-    } else {
-      ws.A4.noalias() = ws.A2 * ws.A2;
-      ws.A6.noalias() = ws.A4 * ws.A2;
-      ws.A8.noalias() = ws.A4 * ws.A4;
-      ws.P = b9[9] * ws.A8 + b9[7] * ws.A6 + b9[5] * ws.A4 + b9[3] * ws.A2 + b9[1] * I;
-      ws.V = b9[8] * ws.A8 + b9[6] * ws.A6 + b9[4] * ws.A4 + b9[2] * ws.A2 + b9[0] * I;
-    }
-    ws.U.noalias() = ws.A * ws.P;
+  if (norm1 <= theta3) {
+    ws.P = b3[3] * ws.A2 + b3[1] * I;
+    ws.V = b3[2] * ws.A2 + b3[0] * I;
+  } else if (norm1 <= theta5) {
+    ws.A4.noalias() = ws.A2 * ws.A2;
+    ws.P = b5[5] * ws.A4 + b5[3] * ws.A2 + b5[1] * I;
+    ws.V = b5[4] * ws.A4 + b5[2] * ws.A2 + b5[0] * I;
+  } else if (norm1 <= theta7) {
+    ws.A4.noalias() = ws.A2 * ws.A2;
+    ws.A6.noalias() = ws.A4 * ws.A2;
+    ws.P = b7[7] * ws.A6 + b7[5] * ws.A4 + b7[3] * ws.A2 + b7[1] * I;
+    ws.V = b7[6] * ws.A6 + b7[4] * ws.A4 + b7[2] * ws.A2 + b7[0] * I;
+  } else if (norm1 <= theta9) {
+    ws.A4.noalias() = ws.A2 * ws.A2;
+    ws.A6.noalias() = ws.A4 * ws.A2;
+    ws.A8.noalias() = ws.A4 * ws.A4;
+    ws.P = b9[9] * ws.A8 + b9[7] * ws.A6 + b9[5] * ws.A4 + b9[3] * ws.A2 + b9[1] * I;
+    ws.V = b9[8] * ws.A8 + b9[6] * ws.A6 + b9[4] * ws.A4 + b9[2] * ws.A2 + b9[0] * I;
   } else {
-    // scale A by 2^-s so that its 1-norm is at most theta13, then square s times
-    if (norm1 > theta13) {
-      squarings = static_cast<int>(std::ceil(std::log2(norm1 / theta13)));
-      const double scale = std::ldexp(1.0, -squarings);
-      ws.A *= scale;
-      ws.A2 *= scale * scale;
-    }
     ws.A4.noalias() = ws.A2 * ws.A2;
     ws.A6.noalias() = ws.A4 * ws.A2;
     ws.Q = b13[13] * ws.A6 + b13[11] * ws.A4 + b13[9] * ws.A2;
     ws.P.noalias() = ws.A6 * ws.Q;
     ws.P += b13[7] * ws.A6 + b13[5] * ws.A4 + b13[3] * ws.A2 + b13[1] * I;
-    ws.U.noalias() = ws.A * ws.P;
     ws.Q = b13[12] * ws.A6 + b13[10] * ws.A4 + b13[8] * ws.A2;
     ws.V.noalias() = ws.A6 * ws.Q;
     ws.V += b13[6] * ws.A6 + b13[4] * ws.A4 + b13[2] * ws.A2 + b13[0] * I;
   }
-  // r_m(A) = (V - U)^-1 (V + U)
+  ws.U.noalias() = ws.A * ws.P;
+  return squarings;
+}
+
+}  // namespace detail
+
+/// E = e^M using the workspace ws (sized M.rows()). Returns false, leaving E untouched, if M is
+/// not square, does not match the workspace size, or has a non-finite entry.
+template <typename MatrixType, typename Derived, typename DerivedOut>
+bool matrixExponential(const Eigen::MatrixBase<Derived>& M,
+                       const Eigen::MatrixBase<DerivedOut>& E_out,
+                       MatrixExponentialWorkspace<MatrixType>& ws) {
+  auto& E = const_cast<Eigen::MatrixBase<DerivedOut>&>(E_out);
+  const Eigen::Index n = M.rows();
+  if (M.cols() != n || ws.size() != n || E.rows() != n || E.cols() != n) return false;
+  if (!M.allFinite()) return false;
+  if (n == 0) return true;
+  ws.A = M;
+  const int squarings = detail::padeApproximant(M.cwiseAbs().colwise().sum().maxCoeff(), ws);
+  // r_m(A) = (V - U)^-1 (V + U), then square s times
   ws.Q = ws.V - ws.U;
   ws.P = ws.V + ws.U;
   ws.lu.compute(ws.Q);
