@@ -20,6 +20,8 @@ CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& joints,
   if (!file_) {
     throw Error("log: cannot write '" + path + "': " + std::strerror(errno));
   }
+  // We buffer ourselves: no stdio buffer (which would be allocated at the first write).
+  std::setvbuf(file_, nullptr, _IONBF, 0);
   buffer_.reserve(kFlushSize + 65536);
   std::string h = "t,base_x,base_y,base_z,base_qw,base_qx,base_qy,base_qz,base_vx,base_vy,"
                   "base_vz,base_wx,base_wy,base_wz,com_x,com_y,com_z";
