@@ -4,7 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 #include "walk/core/error.hpp"
 
@@ -84,7 +88,60 @@ struct ConvexMpc::Workspace {
   bool have_last = false;
   // One result per possible n (= 3 c), so that no resize happens in solve().
   std::vector<QpResult> results;
+  // Wrench-space Hessian blocks for j >= l: M^F_jl (diagonal) and M^tau_jl (3x3), with
+  // H = 2 (R I + G' M G), G = blockdiag_j [I ... I; [r_1]x ... [r_c]x] (6 x 3c_j).
+  std::vector<Eigen::Matrix3d> Mt;  // (N*N)
+  std::vector<Eigen::Vector3d> MF;  // (N*N)
+  bool h_ready = false;             // H assembled for the current problem
+  // ---- structured dual active-set solver
+  Eigen::MatrixXd Mw;               // (6N x 6N) M
+  Eigen::MatrixXd X;                // (6N x 6N) R I + M P (Woodbury system)
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  Eigen::MatrixXd Hfac;             // (nmax x nmax) copy of H factorised in place (dense path)
+  bool woodbury = false;
+  Eigen::VectorXd x, hn, zdir, tmp, t6a, t6b;  // (nmax), (6N)
+  Eigen::MatrixXd HN;               // (nmax x nmax) H^-1 n_i of the active constraints
+  Eigen::MatrixXd gram, lg;         // (nmax x nmax) N'H^-1 N and its Cholesky factor
+  Eigen::VectorXd u, c, r;          // multipliers, N' H^-1 n_p, Gram^-1 c
+  std::vector<int> active;          // active constraint ids (6 foot + type)
+  std::vector<char> is_active;      // (6 * 4N)
 };
+
+namespace {
+
+/// Assemble H = 2 (M^F_jl + [r_a,j]x' M^tau_jl [r_b,l]x) + 2 R delta from the wrench blocks.
+void assembleHessian(ConvexMpc::Workspace& w, double force_weight) {
+  const int N = w.N;
+  const double two_r = 2.0 * force_weight;
+  std::array<Eigen::Matrix3d, 4> Y;
+  for (int l = 0; l < N; ++l) {
+    const int cl = w.count[l];
+    if (cl == 0) continue;
+    const int cb = 3 * w.first[l];
+    for (int j = l; j < N; ++j) {
+      const int cj = w.count[j];
+      if (cj == 0) continue;
+      const Eigen::Matrix3d& Mt = w.Mt[j * N + l];
+      const Eigen::Vector3d& MF = w.MF[j * N + l];
+      for (int b = 0; b < cl; ++b) Y[b] = Mt * w.K[4 * l + b];
+      const int ra = 3 * w.first[j];
+      for (int a = 0; a < cj; ++a) {
+        const Eigen::Matrix3d KaT = w.K[4 * j + a].transpose();
+        for (int b = 0; b < cl; ++b) {
+          Eigen::Matrix3d Hab = KaT * Y[b];
+          Hab.diagonal() += MF;
+          Hab *= 2.0;
+          if (j == l && a == b) Hab.diagonal().array() += two_r;
+          w.H.block<3, 3>(ra + 3 * a, cb + 3 * b) = Hab;
+          if (j != l) w.H.block<3, 3>(cb + 3 * b, ra + 3 * a) = Hab.transpose();
+        }
+      }
+    }
+  }
+  w.h_ready = true;
+}
+
+}  // namespace
 
 ConvexMpc::ConvexMpc(const ConvexMpcConfig& config)
     : config_(config), model_(config.body), N_(config.horizon) {
@@ -135,6 +192,29 @@ ConvexMpc::ConvexMpc(const ConvexMpcConfig& config)
     r.y_constraints.setZero(4 * c);
     r.active_constraints.setZero(4 * c);
   }
+  w.Mt.assign(N * N, Eigen::Matrix3d::Zero());
+  w.MF.assign(N * N, Eigen::Vector3d::Zero());
+  if (config_.structured_qp) {
+    w.Mw.setZero(6 * N, 6 * N);
+    w.X.setZero(6 * N, 6 * N);
+    w.lu = Eigen::PartialPivLU<Eigen::MatrixXd>(6 * N);
+    w.lu.compute(Eigen::MatrixXd::Identity(6 * N, 6 * N));
+    w.Hfac.setZero(w.nmax, w.nmax);
+    w.x.setZero(w.nmax);
+    w.hn.setZero(w.nmax);
+    w.zdir.setZero(w.nmax);
+    w.tmp.setZero(w.nmax);
+    w.t6a.setZero(6 * N);
+    w.t6b.setZero(6 * N);
+    w.HN.setZero(w.nmax, w.nmax);
+    w.gram.setZero(w.nmax, w.nmax);
+    w.lg.setZero(w.nmax, w.nmax);
+    w.u.setZero(w.nmax);
+    w.c.setZero(w.nmax);
+    w.r.setZero(w.nmax);
+    w.active.assign(w.nmax, 0);
+    w.is_active.assign(6 * 4 * N, 0);
+  }
   qp_ = makeQpSolver(config_.qp_backend, w.nmax, w.mmax, config_.qp);
 }
 
@@ -180,7 +260,7 @@ void ConvexMpc::referenceFromCommand(
   }
 }
 
-bool ConvexMpc::condense(const ConvexMpcProblem& pb) {
+bool ConvexMpc::condense(const ConvexMpcProblem& pb, bool need_hessian) {
   Workspace& w = *ws_;
   const int N = N_;
   const double dt = config_.dt;
@@ -284,7 +364,6 @@ bool ConvexMpc::condense(const ConvexMpcProblem& pb) {
   // --- Hessian by block recursion over the rotational chain, one column step l at a time.
   const Eigen::Vector3d wp = qp * (dt * dt / m) * (dt * dt / m);
   const Eigen::Vector3d wv = qv * (dt / m) * (dt / m);
-  const double two_r = 2.0 * config_.force_weight;
   for (int l = 0; l < N; ++l) {
     const int cl = w.count[l];
     if (cl == 0) continue;
@@ -297,9 +376,7 @@ bool ConvexMpc::condense(const ConvexMpcProblem& pb) {
       w.S[k + 1] = w.S[k];
       w.S[k + 1].topRows<3>() += dt * (w.Rz[k].transpose() * w.S[k].bottomRows<3>());
     }
-    const int cb = 3 * w.first[l];
     Mat63 Lam = Mat63::Zero();
-    std::array<Eigen::Matrix3d, 4> Y;
     for (int j = N - 1; j >= l; --j) {
       // Lam_{j,l} = Qz S_{j+1} + A_{j+1}' Lam_{j+1,l}
       if (j < N - 1) Lam.bottomRows<3>() += dt * (w.Rz[j + 1] * Lam.topRows<3>());
@@ -311,21 +388,12 @@ bool ConvexMpc::condense(const ConvexMpcProblem& pb) {
           (0.5 * dt * dt) * (w.Rz[j] * Lam.topRows<3>()) + dt * Lam.bottomRows<3>();
       const Eigen::Matrix3d Mt = w.Iinv[j] * Ms * w.Iinv[l];
       const Eigen::Vector3d MF = w.Tp(j, l) * wp + w.Tv(j, l) * wv;
-      for (int b = 0; b < cl; ++b) Y[b] = Mt * w.K[4 * l + b];
-      const int ra = 3 * w.first[j];
-      for (int a = 0; a < cj; ++a) {
-        const Eigen::Matrix3d KaT = w.K[4 * j + a].transpose();
-        for (int b = 0; b < cl; ++b) {
-          Eigen::Matrix3d Hab = KaT * Y[b];
-          Hab.diagonal() += MF;
-          Hab *= 2.0;
-          if (j == l && a == b) Hab.diagonal().array() += two_r;
-          w.H.block<3, 3>(ra + 3 * a, cb + 3 * b) = Hab;
-          if (j != l) w.H.block<3, 3>(cb + 3 * b, ra + 3 * a) = Hab.transpose();
-        }
-      }
+      w.Mt[j * N + l] = Mt;
+      w.MF[j * N + l] = MF;
     }
   }
+  w.h_ready = false;
+  if (need_hessian) assembleHessian(w, config_.force_weight);
 
   // --- Friction pyramid rows (general constraints) and normal-force bounds (simple bounds).
   for (int r = 0; r < w.written_rows; ++r) {
@@ -362,8 +430,281 @@ bool ConvexMpc::condense(const ConvexMpcProblem& pb) {
   return true;
 }
 
+
+namespace {
+
+/// One-sided constraint n' f >= b of a stance foot, type 0..5:
+/// mu f_z - f_x >= 0, mu f_z + f_x >= 0, mu f_z - f_y >= 0, mu f_z + f_y >= 0,
+/// f_z >= f_min, -f_z >= -f_max.
+inline Eigen::Vector3d constraintNormal(int type, double mu) {
+  switch (type) {
+    case 0: return {-1.0, 0.0, mu};
+    case 1: return {1.0, 0.0, mu};
+    case 2: return {0.0, -1.0, mu};
+    case 3: return {0.0, 1.0, mu};
+    case 4: return {0.0, 0.0, 1.0};
+    default: return {0.0, 0.0, -1.0};
+  }
+}
+
+/// out = H^-1 y using the factorisation prepared by prepareStructured().
+void applyHinv(ConvexMpc::Workspace& w, double force_weight, const Eigen::Ref<const Eigen::VectorXd>& y,
+               Eigen::Ref<Eigen::VectorXd> out) {
+  const int n = w.n;
+  (void)n;
+  // H^-1 y = (y - G' (R I + M P)^-1 M G y) / (2 R)
+  const int N = w.N;
+  auto& t = w.t6a;
+  t.setZero();
+  for (int j = 0; j < N; ++j) {
+    for (int a = 0; a < w.count[j]; ++a) {
+      const int v = 3 * (w.first[j] + a);
+      t.segment<3>(6 * j) += y.segment<3>(v);
+      t.segment<3>(6 * j + 3) += w.K[4 * j + a] * y.segment<3>(v);
+    }
+  }
+  w.t6b.noalias() = w.Mw * t;
+  t = w.lu.solve(w.t6b);
+  const double inv = 1.0 / (2.0 * force_weight);
+  for (int j = 0; j < N; ++j) {
+    for (int a = 0; a < w.count[j]; ++a) {
+      const int v = 3 * (w.first[j] + a);
+      out.segment<3>(v) = inv * (y.segment<3>(v) - t.segment<3>(6 * j) -
+                                 w.K[4 * j + a].transpose() * t.segment<3>(6 * j + 3));
+    }
+  }
+}
+
+}  // namespace
+
+QpStatus ConvexMpc::solveStructured(ConvexMpcSolution& solution) {
+  Workspace& w = *ws_;
+  const int N = N_, n = w.n, feet = n / 3;
+  const double R = config_.force_weight, mu = config_.mu;
+  const double tol = config_.qp.tolerance;
+
+  // ---- Factorisation: dense Cholesky of H if n is small against the wrench dimension 6N,
+  // the Woodbury form H^-1 = (I - G'(R I + M P)^-1 M G) / (2R) (P = G G') otherwise.
+  int steps = 0;
+  for (int j = 0; j < N; ++j) steps += w.count[j] > 0;
+  // Dense Cholesky costs n^3/3, the Woodbury LU (2/3)(6N)^3 plus forming M P.
+  w.woodbury = 4 * n > 30 * steps;
+  std::optional<Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>>> llt;
+  if (!w.woodbury) {
+    if (!w.h_ready) assembleHessian(w, R);
+    w.Hfac.topLeftCorner(n, n) = w.H.topLeftCorner(n, n);
+    Eigen::Ref<Eigen::MatrixXd> hf(w.Hfac.topLeftCorner(n, n));
+    llt.emplace(hf);  // factorises hf in place, no allocation
+    if (llt->info() != Eigen::Success) return QpStatus::NotConvex;
+  } else {
+    // M (6N x 6N), symmetric, from the j >= l blocks; flight steps stay zero.
+    w.Mw.setZero();
+    for (int l = 0; l < N; ++l) {
+      if (w.count[l] == 0) continue;
+      for (int j = l; j < N; ++j) {
+        if (w.count[j] == 0) continue;
+        w.Mw.block<3, 3>(6 * j, 6 * l) = w.MF[j * N + l].asDiagonal();
+        w.Mw.block<3, 3>(6 * j + 3, 6 * l + 3) = w.Mt[j * N + l];
+        if (j != l) {
+          w.Mw.block<3, 3>(6 * l, 6 * j) = w.MF[j * N + l].asDiagonal();
+          w.Mw.block<3, 3>(6 * l + 3, 6 * j + 3) = w.Mt[j * N + l].transpose();
+        }
+      }
+    }
+    // X = R I + M P, P = blockdiag(G_j G_j').
+    for (int l = 0; l < N; ++l) {
+      Eigen::Matrix<double, 6, 6> P = Eigen::Matrix<double, 6, 6>::Zero();
+      for (int a = 0; a < w.count[l]; ++a) {
+        const Eigen::Matrix3d& K = w.K[4 * l + a];
+        P.topLeftCorner<3, 3>().diagonal().array() += 1.0;
+        P.topRightCorner<3, 3>() += K.transpose();
+        P.bottomLeftCorner<3, 3>() += K;
+        P.bottomRightCorner<3, 3>() += K * K.transpose();
+      }
+      w.X.middleCols<6>(6 * l).noalias() = w.Mw.middleCols<6>(6 * l) * P;
+    }
+    w.X.diagonal().array() += R;
+    w.lu.compute(w.X);
+  }
+  auto hinv = [&](const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> out) {
+    if (llt) {
+      out = y;
+      llt->solveInPlace(out);
+    } else {
+      applyHinv(w, R, y, out);
+    }
+  };
+
+  // ---- Unconstrained minimum, then Goldfarb-Idnani dual active set with H^-1 in
+  // factored form: every constraint normal has at most two nonzeros in one foot's forces.
+  auto x = w.x.head(n);
+  hinv(w.g.head(n), x);
+  x = -x;
+  const int ncon = 6 * feet;
+  for (int i = 0; i < ncon; ++i) w.is_active[i] = 0;
+  int q = 0;
+  int iterations = 0;
+  QpStatus status = QpStatus::Optimal;
+  auto value = [&](int id) {
+    const int f = id / 6, type = id % 6;
+    const double b = type == 4 ? config_.f_min : type == 5 ? -config_.f_max : 0.0;
+    return constraintNormal(type, mu).dot(x.segment<3>(3 * f)) - b;
+  };
+  auto dotNormal = [&](int id, const Eigen::Ref<const Eigen::VectorXd>& v) {
+    return constraintNormal(id % 6, mu).dot(v.segment<3>(3 * (id / 6)));
+  };
+  auto refactorGram = [&]() {
+    // Cholesky of the q x q Gram matrix N' H^-1 N (small).
+    for (int i = 0; i < q; ++i) {
+      for (int k = 0; k <= i; ++k) {
+        double sum = w.gram(i, k);
+        for (int p = 0; p < k; ++p) sum -= w.lg(i, p) * w.lg(k, p);
+        w.lg(i, k) = (i == k) ? std::sqrt(std::max(sum, 1e-300)) : sum / w.lg(k, k);
+      }
+    }
+  };
+  const int max_iterations = config_.qp.max_iterations;
+  while (true) {
+    // Most violated constraint (scaled by the normal's length).
+    int p = -1;
+    double worst = -tol;
+    for (int id = 0; id < ncon; ++id) {
+      if (w.is_active[id]) continue;
+      const int type = id % 6;
+      const double scale = type >= 4 ? 1.0 : std::sqrt(1.0 + mu * mu);
+      const double s = value(id) / scale;
+      if (s < worst) {
+        worst = s;
+        p = id;
+      }
+    }
+    if (p < 0) break;
+    if (iterations >= max_iterations) {
+      status = QpStatus::IterationLimit;
+      break;
+    }
+    // H^-1 n_p
+    auto hn = w.hn.head(n);
+    auto e = w.tmp.head(n);
+    e.setZero();
+    e.segment<3>(3 * (p / 6)) = constraintNormal(p % 6, mu);
+    hinv(e, hn);
+    const double d = dotNormal(p, hn);
+    double u_p = 0.0;
+    bool added = false;
+    while (!added) {
+      if (iterations >= max_iterations) {
+        status = QpStatus::IterationLimit;
+        break;
+      }
+      // r = Gram^-1 N' H^-1 n_p, z = H^-1 n_p - (H^-1 N) r
+      for (int i = 0; i < q; ++i) w.c(i) = dotNormal(w.active[i], hn);
+      for (int i = 0; i < q; ++i) {
+        double sum = w.c(i);
+        for (int k = 0; k < i; ++k) sum -= w.lg(i, k) * w.r(k);
+        w.r(i) = sum / w.lg(i, i);
+      }
+      for (int i = q - 1; i >= 0; --i) {
+        double sum = w.r(i);
+        for (int k = i + 1; k < q; ++k) sum -= w.lg(k, i) * w.r(k);
+        w.r(i) = sum / w.lg(i, i);
+      }
+      auto z = w.zdir.head(n);
+      z = hn;
+      if (q > 0) z.noalias() -= w.HN.topLeftCorner(n, q) * w.r.head(q);
+      const double zn = dotNormal(p, z);
+      const double inf = std::numeric_limits<double>::infinity();
+      const double t2 = zn > 1e-12 * d ? -value(p) / zn : inf;
+      double t1 = inf;
+      int k = -1;
+      for (int i = 0; i < q; ++i) {
+        if (w.r(i) > 1e-14 && w.u(i) / w.r(i) < t1) {
+          t1 = w.u(i) / w.r(i);
+          k = i;
+        }
+      }
+      if (t1 == inf && t2 == inf) {
+        status = QpStatus::Infeasible;
+        break;
+      }
+      const double t = std::min(t1, t2);
+      if (t2 < inf) x += t * z;
+      if (q > 0) w.u.head(q) -= t * w.r.head(q);
+      u_p += t;
+      ++iterations;
+      if (t2 <= t1) {
+        // Add p: Gram row [c' d], Cholesky row [l' sqrt(zn)].
+        w.HN.col(q).head(n) = hn;
+        for (int i = 0; i < q; ++i) {
+          w.gram(q, i) = w.gram(i, q) = w.c(i);
+          double sum = w.c(i);
+          for (int kk = 0; kk < i; ++kk) sum -= w.lg(i, kk) * w.lg(q, kk);
+          w.lg(q, i) = sum / w.lg(i, i);
+        }
+        w.gram(q, q) = d;
+        w.lg(q, q) = std::sqrt(std::max(zn, 1e-300));
+        w.u(q) = u_p;
+        w.active[q] = p;
+        w.is_active[p] = 1;
+        ++q;
+        added = true;
+      } else {
+        // Drop the blocking constraint k and retry p with the smaller active set.
+        w.is_active[w.active[k]] = 0;
+        for (int i = k; i < q - 1; ++i) {
+          w.active[i] = w.active[i + 1];
+          w.u(i) = w.u(i + 1);
+          w.HN.col(i).head(n) = w.HN.col(i + 1).head(n);
+        }
+        for (int i = k; i < q - 1; ++i) w.gram.row(i).head(q) = w.gram.row(i + 1).head(q);
+        for (int i = k; i < q - 1; ++i) w.gram.col(i).head(q) = w.gram.col(i + 1).head(q);
+        --q;
+        refactorGram();
+      }
+    }
+    if (status != QpStatus::Optimal) break;
+  }
+
+  // ---- Statistics: objective and stationarity residual with H x = 2 R x + 2 G' M G x.
+  auto Hx = w.tmp.head(n);
+  if (w.woodbury) {
+    auto& t = w.t6a;
+    t.setZero();
+    for (int j = 0; j < N; ++j)
+      for (int a = 0; a < w.count[j]; ++a) {
+        const int v = 3 * (w.first[j] + a);
+        t.segment<3>(6 * j) += x.segment<3>(v);
+        t.segment<3>(6 * j + 3) += w.K[4 * j + a] * x.segment<3>(v);
+      }
+    w.t6b.noalias() = w.Mw * t;
+    for (int j = 0; j < N; ++j)
+      for (int a = 0; a < w.count[j]; ++a) {
+        const int v = 3 * (w.first[j] + a);
+        Hx.segment<3>(v) = 2.0 * R * x.segment<3>(v) +
+                           2.0 * (w.t6b.segment<3>(6 * j) +
+                                  w.K[4 * j + a].transpose() * w.t6b.segment<3>(6 * j + 3));
+      }
+  } else {
+    Hx.noalias() = w.H.topLeftCorner(n, n).selfadjointView<Eigen::Lower>() * x;
+  }
+  solution.qp_objective = 0.5 * x.dot(Hx) + w.g.head(n).dot(x);
+  auto res = w.zdir.head(n);
+  res = Hx + w.g.head(n);
+  for (int i = 0; i < q; ++i) {
+    const int id = w.active[i];
+    res.segment<3>(3 * (id / 6)) -= w.u(i) * constraintNormal(id % 6, mu);
+  }
+  solution.kkt_residual = res.lpNorm<Eigen::Infinity>();
+  double viol = 0.0;
+  for (int id = 0; id < ncon; ++id) viol = std::max(viol, -value(id));
+  solution.primal_residual = viol;
+  solution.qp_iterations = iterations;
+  return status;
+}
+
 QpProblemRef ConvexMpc::lastQp() const {
-  const Workspace& w = *ws_;
+  Workspace& w = *ws_;
+  if (!w.h_ready && w.n > 0) assembleHessian(w, config_.force_weight);
   return QpProblemRef{w.H.topLeftCorner(w.n, w.n), w.g.head(w.n), w.C.topLeftCorner(w.m, w.n),
                       w.lb.head(w.m),           w.ub.head(w.m), w.lx.head(w.n),
                       w.ux.head(w.n)};
@@ -376,7 +717,7 @@ QpStatus ConvexMpc::solve(const ConvexMpcProblem& problem, ConvexMpcSolution& so
   solution.first_forces.setZero();
   solution.qp_iterations = 0;
   solution.warm_started = false;
-  if (!condense(problem)) {
+  if (!condense(problem, !config_.structured_qp)) {
     w.n = w.m = 0;
     w.have_last = false;
     solution.status = QpStatus::InvalidInput;
@@ -399,6 +740,21 @@ QpStatus ConvexMpc::solve(const ConvexMpcProblem& problem, ConvexMpcSolution& so
     return solution.status;
   }
 
+  if (config_.structured_qp) {
+    const QpStatus status = solveStructured(solution);
+    solution.qp_seconds = secondsSince(t1);
+    for (int j = 0; j < N_; ++j) {
+      for (int c = 0; c < w.count[j]; ++c) {
+        const int leg = w.legs[j][c];
+        solution.forces.block<3, 1>(3 * leg, j) = w.x.segment<3>(3 * (w.first[j] + c));
+      }
+    }
+    for (int leg = 0; leg < 4; ++leg)
+      solution.first_forces.col(leg) = solution.forces.block<3, 1>(3 * leg, 0);
+    solution.status = status;
+    solution.cost = solution.qp_objective + cost_constant_;
+    return status;
+  }
   const bool warm = config_.warm_start && w.have_last && (problem.contacts == w.last_contacts);
   QpResult& result = w.results[w.n / 3];
   const QpStatus status = qp_->solve(lastQp(), result, warm);

@@ -235,8 +235,47 @@ TEST(ConvexMpc, QpSolutionMatchesIpoptOnTheSameQp) {
   }
 }
 
+TEST(ConvexMpc, StructuredSolverMatchesTheGenericActiveSetSolver) {
+  // Both factorisations of the structured solver (dense Cholesky for trot, Woodbury for 3 and
+  // 4 feet), flight steps (pronk, bound), and active friction/normal constraints (push).
+  struct G {
+    MpcCase which;
+    const char* gait;
+    int phase;
+  };
+  const G cases[] = {{MpcCase::AllStance, "stand", 0}, {MpcCase::Trot, "trot", 2},
+                     {MpcCase::TrotPush, "trot", 6},   {MpcCase::TrotPush, "walk", 1},
+                     {MpcCase::TrotPush, "pronk", 3},  {MpcCase::TrotPush, "bound", 8},
+                     {MpcCase::TrotPush, "gallop", 4}, {MpcCase::AllStance, "walk", 7}};
+  for (int horizon : {10, 30}) {
+    for (const G& c : cases) {
+      auto cfg = walk_test::standardConfig(horizon);
+      ConvexMpc structured(cfg);
+      cfg.structured_qp = false;
+      ConvexMpc generic(cfg);
+      auto pb = structured.makeProblem();
+      walk_test::standardProblem(structured, c.which, 0, pb);
+      pb.state(0) += 0.1;  // more active constraints
+      walk::GaitScheduler sched(walk::namedGait(c.gait, cfg.dt));
+      sched.advance(c.phase * cfg.dt);
+      sched.contactTable(cfg.dt, pb.contacts);
+      auto a = structured.makeSolution(), b = generic.makeSolution();
+      ASSERT_EQ(structured.solve(pb, a), walk::QpStatus::Optimal) << c.gait;
+      ASSERT_EQ(generic.solve(pb, b), walk::QpStatus::Optimal) << c.gait;
+      const double scale = std::max(1.0, b.forces.lpNorm<Eigen::Infinity>());
+      EXPECT_LT((a.forces - b.forces).lpNorm<Eigen::Infinity>(), 1e-7 * scale)
+          << c.gait << " horizon " << horizon;
+      EXPECT_NEAR(a.cost, b.cost, 1e-9 * std::abs(b.cost)) << c.gait;
+      EXPECT_LT(a.kkt_residual, 1e-6) << c.gait;
+      EXPECT_LT(a.primal_residual, 1e-8) << c.gait;
+    }
+  }
+}
+
 TEST(ConvexMpc, WarmStartGivesTheSameSolution) {
-  ConvexMpc mpc(walk_test::standardConfig(10));
+  auto generic_cfg = walk_test::standardConfig(10);
+  generic_cfg.structured_qp = false;  // warm start is a feature of the generic backend
+  ConvexMpc mpc(generic_cfg);
   auto pb = mpc.makeProblem();
   walk_test::standardProblem(mpc, MpcCase::TrotPush, 1, pb);
   auto cold = mpc.makeSolution(), warm = mpc.makeSolution();

@@ -69,9 +69,13 @@ struct ConvexMpcConfig {
   /// Use per-step yaw (from the reference) and per-step feet (ConvexMpcProblem::feet_horizon)
   /// instead of freezing them at their current values.
   bool vary_along_horizon = false;
-  /// QP backend (active_set: walk's Goldfarb-Idnani solver; ipopt: reference).
+  /// Solve the QP with the MPC's own structure-exploiting dual active-set method (see
+  /// ConvexMpc::solveStructured); false: hand the dense QP to `qp_backend`.
+  bool structured_qp = true;
+  /// QP backend used when structured_qp is false (active_set: walk's Goldfarb-Idnani solver;
+  /// ipopt: reference).
   QpBackend qp_backend = QpBackend::ActiveSet;
-  /// Re-use the previous active set when the contact table is unchanged.
+  /// Re-use the previous active set when the contact table is unchanged (qp_backend only).
   bool warm_start = true;
   /// QP solver settings.
   QpSettings qp;
@@ -168,7 +172,14 @@ class ConvexMpc {
   struct Workspace;  ///< preallocated buffers (convex_mpc.cpp)
 
  private:
-  bool condense(const ConvexMpcProblem& problem);
+  bool condense(const ConvexMpcProblem& problem, bool need_hessian);
+  /// Goldfarb-Idnani dual active set on the condensed QP with H^-1 in factored form: the dense
+  /// Cholesky of H when n <= 7.5 x (steps with contact), otherwise the Woodbury form
+  /// H^-1 = (I - G' (R I + M P)^-1 M G) / (2R) of H = 2 (R I + G' M G) with the (6N x 6N)
+  /// wrench-space Hessian M and P = G G' (block diagonal), so the factorisation is of size 6N
+  /// however many feet are in stance. Constraint normals touch one foot (<= 2 nonzeros), so
+  /// each active-set change costs one H^-1 application plus O(n q). Cold start every call.
+  QpStatus solveStructured(ConvexMpcSolution& solution);
 
   ConvexMpcConfig config_;
   SingleRigidBody model_;
