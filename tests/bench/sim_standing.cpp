@@ -1,12 +1,14 @@
 // Real-time factor of the shipped robots standing under `hold` at 1 kHz with logging on.
 //
-//   bench_sim_standing            (counter real_time_factor = simulated s per wall-clock s)
+//   bench_sim_standing   (counters: real_time_factor = simulated s per wall-clock s,
+//                         rtf_cpu = simulated s per CPU s of this process)
 //
 // Goal: at least 100x on one core. Each iteration simulates 1 s (1000 steps, control and log
 // at 1 kHz) of the shipped standing scenario, with the Dantzig (exact LCP) solver the
 // scenarios use and with QuickStep (8 sweeps) for comparison.
 #include <benchmark/benchmark.h>
 
+#include <ctime>
 #include <filesystem>
 
 #include "walk/models/robots.hpp"
@@ -31,7 +33,7 @@ void standing(benchmark::State& state, const char* scenario, const char* method)
   const std::string path = std::string(WALK_SOURCE_DIR) + "/sim/scenarios/" + scenario;
   const std::string csv =
       (std::filesystem::temp_directory_path() / "walk_bench_sim_standing.csv").string();
-  double simulated = 0.0;
+  double simulated = 0.0, cpu = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     auto s = walk::sim::loadScenario(path, walk::sim::ControllerRegistry::withBuiltins(),
@@ -40,15 +42,20 @@ void standing(benchmark::State& state, const char* scenario, const char* method)
     walk::sim::CsvLog log(csv, sim.robot().jointNames(), sim.robot().feet(),
                           sim.controller().referenceNames());
     state.ResumeTiming();
+    const std::clock_t c0 = std::clock();
     const auto result = sim.run(&log);
     log.close();
+    cpu += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     simulated += result.simulated_time;
     if (result.status != walk::sim::RunStatus::Completed) {
       state.SkipWithError(result.message.c_str());
       break;
     }
   }
+  // Simulated seconds per wall-clock second, and per second of this process's CPU time (the
+  // figure for one core when the machine is shared).
   state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  state.counters["rtf_cpu"] = cpu > 0 ? simulated / cpu : 0.0;
 }
 
 }  // namespace
