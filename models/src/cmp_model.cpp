@@ -11,24 +11,23 @@ namespace {
 
 void requirePositive(double value, const char *name) {
   if (!std::isfinite(value) || value <= 0.0) {
-    throw Error(std::string("CmpModelConfig.") + name +
-                ": expected a finite number > 0, got " + std::to_string(value));
+    throw Error(std::string("CmpModelConfig.") + name + ": expected a finite number > 0, got " +
+                std::to_string(value));
   }
 }
 
-} // namespace
+}  // namespace
 
 CmpModel::CmpModel(const CmpModelConfig &config) : config_(config) {
   requirePositive(config.mass, "mass");
   requirePositive(config.gravity, "gravity");
 }
 
-Eigen::Vector2d
-CmpModel::acceleration(const Eigen::Vector2d &com, double height,
-                       double vertical_acceleration, const Eigen::Vector2d &zmp,
-                       const Eigen::Vector2d &hip_torque) const {
+Eigen::Vector2d CmpModel::acceleration(const Eigen::Vector2d &com, double height,
+                                       double vertical_acceleration, const Eigen::Vector2d &zmp,
+                                       const Eigen::Vector2d &hip_torque) const {
   return (config_.gravity + vertical_acceleration) / height * (com - zmp) +
          hip_torque / (config_.mass * height);
 }
 
-} // namespace walk
+}  // namespace walk

@@ -11,12 +11,12 @@ namespace {
 
 void requirePositive(double value, const char *name) {
   if (!std::isfinite(value) || value <= 0.0) {
-    throw Error(std::string("LipmConfig.") + name +
-                ": expected a finite number > 0, got " + std::to_string(value));
+    throw Error(std::string("LipmConfig.") + name + ": expected a finite number > 0, got " +
+                std::to_string(value));
   }
 }
 
-} // namespace
+}  // namespace
 
 Lipm::Lipm(const LipmConfig &config) : config_(config) {
   requirePositive(config.com_height, "com_height");
@@ -24,8 +24,7 @@ Lipm::Lipm(const LipmConfig &config) : config_(config) {
   omega_ = std::sqrt(config.gravity / config.com_height);
 }
 
-LipmState Lipm::evolve(const LipmState &initial, const Eigen::Vector2d &zmp,
-                       double t) const {
+LipmState Lipm::evolve(const LipmState &initial, const Eigen::Vector2d &zmp, double t) const {
   const double c = std::cosh(omega_ * t);
   const double s = std::sinh(omega_ * t);
   const Eigen::Vector2d offset = initial.position - zmp;
@@ -35,11 +34,10 @@ LipmState Lipm::evolve(const LipmState &initial, const Eigen::Vector2d &zmp,
   return out;
 }
 
-Eigen::Vector2d Lipm::orbitalEnergy(const LipmState &state,
-                                    const Eigen::Vector2d &zmp) const {
+Eigen::Vector2d Lipm::orbitalEnergy(const LipmState &state, const Eigen::Vector2d &zmp) const {
   const Eigen::Vector2d offset = state.position - zmp;
   return 0.5 * state.velocity.cwiseProduct(state.velocity) -
          0.5 * omega_ * omega_ * offset.cwiseProduct(offset);
 }
 
-} // namespace walk
+}  // namespace walk

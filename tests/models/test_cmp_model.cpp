@@ -24,15 +24,11 @@ TEST(CmpModel, DynamicsAreTheLipmAboutTheCmp) {
   for (double zdd : {0.0, 1.5, -2.0}) {
     const double z = 0.78;
     const Eigen::Vector2d cmp = model.cmp(p, tau, zdd);
-    EXPECT_LT(
-        (model.acceleration(x, z, zdd, p, tau) - (9.81 + zdd) / z * (x - cmp))
-            .norm(),
-        1e-13);
+    EXPECT_LT((model.acceleration(x, z, zdd, p, tau) - (9.81 + zdd) / z * (x - cmp)).norm(), 1e-13);
     EXPECT_LT((model.hipTorque(p, cmp, zdd) - tau).norm(), 1e-12);
   }
   const walk::Lipm lipm({0.78, 9.81});
-  EXPECT_LT((model.acceleration(x, 0.78, 0.0, p, Eigen::Vector2d::Zero()) -
-             lipm.acceleration(x, p))
+  EXPECT_LT((model.acceleration(x, 0.78, 0.0, p, Eigen::Vector2d::Zero()) - lipm.acceleration(x, p))
                 .norm(),
             1e-13);
 }
@@ -45,8 +41,7 @@ TEST(CmpModel, AgreesWithCoreCmp) {
   const double zdd = 0.4;
   const auto core = walk::cmpFromZmp(zmp, model.normalForce(zdd), ldot);
   ASSERT_TRUE(core.has_value());
-  const Eigen::Vector2d cmp =
-      model.cmp(zmp.head<2>(), Eigen::Vector2d(-ldot.y(), ldot.x()), zdd);
+  const Eigen::Vector2d cmp = model.cmp(zmp.head<2>(), Eigen::Vector2d(-ldot.y(), ldot.x()), zdd);
   EXPECT_LT((cmp - core->head<2>()).norm(), 1e-14);
 }
 
@@ -58,20 +53,17 @@ TEST(CmpModel, HipTorqueCapturesBeyondTheZmpBound) {
   const double z = 0.8, g = 9.81, d = 0.1, mass = 60.0;
   const double w = std::sqrt(g / z);
   const CmpModel model({mass, g});
-  const double v0 = 1.3 * d * w; // beyond the ankle-strategy bound
+  const double v0 = 1.3 * d * w;  // beyond the ankle-strategy bound
   auto simulate = [&](bool use_hip) {
     double x = 0.0, v = v0;
     const double h = 1e-3;
-    const double capture = x + v / w; // constant cmp target
+    const double capture = x + v / w;  // constant cmp target
     auto acc = [&](double xx, double vv) {
       (void)vv;
-      const double p = d; // ZMP at the front edge, the most the ankle can do
-      const double tau = use_hip
-                             ? model
-                                   .hipTorque(Eigen::Vector2d(p, 0),
-                                              Eigen::Vector2d(capture, 0), 0.0)
-                                   .x()
-                             : 0.0;
+      const double p = d;  // ZMP at the front edge, the most the ankle can do
+      const double tau =
+          use_hip ? model.hipTorque(Eigen::Vector2d(p, 0), Eigen::Vector2d(capture, 0), 0.0).x()
+                  : 0.0;
       return model
           .acceleration(Eigen::Vector2d(xx, 0), z, 0.0, Eigen::Vector2d(p, 0),
                         Eigen::Vector2d(tau, 0))
@@ -79,18 +71,16 @@ TEST(CmpModel, HipTorqueCapturesBeyondTheZmpBound) {
     };
     for (int i = 0; i < 4000; ++i) {
       const double k1x = v, k1v = acc(x, v);
-      const double k2x = v + h / 2 * k1v,
-                   k2v = acc(x + h / 2 * k1x, v + h / 2 * k1v);
-      const double k3x = v + h / 2 * k2v,
-                   k3v = acc(x + h / 2 * k2x, v + h / 2 * k2v);
+      const double k2x = v + h / 2 * k1v, k2v = acc(x + h / 2 * k1x, v + h / 2 * k1v);
+      const double k3x = v + h / 2 * k2v, k3v = acc(x + h / 2 * k2x, v + h / 2 * k2v);
       const double k4x = v + h * k3v, k4v = acc(x + h * k3x, v + h * k3v);
       x += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
       v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
     }
     return v;
   };
-  EXPECT_GT(simulate(false), v0); // diverges: not capturable with the ZMP alone
-  EXPECT_LT(std::abs(simulate(true)), 1e-3 * v0); // comes to rest over the CMP
+  EXPECT_GT(simulate(false), v0);                  // diverges: not capturable with the ZMP alone
+  EXPECT_LT(std::abs(simulate(true)), 1e-3 * v0);  // comes to rest over the CMP
 }
 
 TEST(CmpModel, InvalidConfigThrows) {
@@ -102,4 +92,4 @@ TEST(CmpModel, InvalidConfigThrows) {
   }
 }
 
-} // namespace
+}  // namespace

@@ -28,8 +28,7 @@ TEST(DcmModel, CascadeEqualsLipm) {
     EXPECT_LT((c.com - l.position).norm(), 1e-12) << t;
     EXPECT_LT((c.dcm - model.dcm(l.position, l.velocity)).norm(), 1e-12) << t;
     // The cascade's velocity relations hold along the motion.
-    EXPECT_LT((model.comVelocity(c.com, c.dcm) - l.velocity).norm(), 1e-12)
-        << t;
+    EXPECT_LT((model.comVelocity(c.com, c.dcm) - l.velocity).norm(), 1e-12) << t;
   }
 }
 
@@ -46,16 +45,10 @@ TEST(DcmModel, ClosedFormSatisfiesTheCascade) {
     const DcmState c = model.evolve(d, p, t);
     const DcmState plus = model.evolve(d, p, t + h);
     const DcmState minus = model.evolve(d, p, t - h);
-    EXPECT_LT(
-        ((plus.com - minus.com) / (2 * h) - model.comVelocity(c.com, c.dcm))
-            .norm(),
-        1e-7);
-    EXPECT_LT(
-        ((plus.dcm - minus.dcm) / (2 * h) - model.dcmVelocity(c.dcm, p)).norm(),
-        1e-7);
+    EXPECT_LT(((plus.com - minus.com) / (2 * h) - model.comVelocity(c.com, c.dcm)).norm(), 1e-7);
+    EXPECT_LT(((plus.dcm - minus.dcm) / (2 * h) - model.dcmVelocity(c.dcm, p)).norm(), 1e-7);
     // The ZMP recovered from the DCM velocity is the one applied.
-    EXPECT_LT((model.zmp(c.dcm, model.dcmVelocity(c.dcm, p)) - p).norm(),
-              1e-14);
+    EXPECT_LT((model.zmp(c.dcm, model.dcmVelocity(c.dcm, p)) - p).norm(), 1e-14);
   }
 }
 
@@ -86,9 +79,7 @@ TEST(DcmModel, ComStepEqualsIntegration) {
     const double h = dt / n;
     Eigen::Vector2d x = x0;
     auto xi = [&](double t) { return Eigen::Vector2d(a + (b - a) * (t / dt)); };
-    auto f = [&](const Eigen::Vector2d &y, double t) {
-      return model.comVelocity(y, xi(t));
-    };
+    auto f = [&](const Eigen::Vector2d &y, double t) { return model.comVelocity(y, xi(t)); };
     for (int i = 0; i < n; ++i) {
       const double t = i * h;
       const Eigen::Vector2d k1 = f(x, t);
@@ -101,4 +92,4 @@ TEST(DcmModel, ComStepEqualsIntegration) {
   }
 }
 
-} // namespace
+}  // namespace

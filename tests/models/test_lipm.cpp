@@ -16,8 +16,8 @@ using walk::LipmState;
 
 // Classical RK4 on xdd = w^2 (x - p), an integration independent of the closed
 // form.
-LipmState integrateRk4(const Lipm &lipm, LipmState s, const Eigen::Vector2d &p,
-                       double t, int steps) {
+LipmState integrateRk4(const Lipm &lipm, LipmState s, const Eigen::Vector2d &p, double t,
+                       int steps) {
   const double h = t / steps;
   auto f = [&](const LipmState &y) {
     LipmState d;
@@ -36,10 +36,8 @@ LipmState integrateRk4(const Lipm &lipm, LipmState s, const Eigen::Vector2d &p,
     const LipmState k2 = f(add(s, k1, h / 2));
     const LipmState k3 = f(add(s, k2, h / 2));
     const LipmState k4 = f(add(s, k3, h));
-    s.position +=
-        h / 6 * (k1.position + 2 * k2.position + 2 * k3.position + k4.position);
-    s.velocity +=
-        h / 6 * (k1.velocity + 2 * k2.velocity + 2 * k3.velocity + k4.velocity);
+    s.position += h / 6 * (k1.position + 2 * k2.position + 2 * k3.position + k4.position);
+    s.velocity += h / 6 * (k1.velocity + 2 * k2.velocity + 2 * k3.velocity + k4.velocity);
   }
   return s;
 }
@@ -65,11 +63,10 @@ TEST(Lipm, ClosedFormEqualsIntegration) {
       EXPECT_LT((exact.velocity - numeric.velocity).norm(), 1e-10 * scale) << t;
       // The closed form satisfies the ODE: central difference of the velocity.
       const double h = 1e-5;
-      const Eigen::Vector2d acc_fd = (lipm.evolve(initial, p, t + h).velocity -
-                                      lipm.evolve(initial, p, t - h).velocity) /
-                                     (2 * h);
-      EXPECT_LT((acc_fd - lipm.acceleration(exact.position, p)).norm(),
-                1e-5 * scale);
+      const Eigen::Vector2d acc_fd =
+          (lipm.evolve(initial, p, t + h).velocity - lipm.evolve(initial, p, t - h).velocity) /
+          (2 * h);
+      EXPECT_LT((acc_fd - lipm.acceleration(exact.position, p)).norm(), 1e-5 * scale);
     }
   }
 }
@@ -84,8 +81,7 @@ TEST(Lipm, OrbitalEnergyIsConserved) {
   const Eigen::Vector2d e0 = lipm.orbitalEnergy(s, p);
   for (double t : {0.2, 0.7, 1.3}) {
     const Eigen::Vector2d e = lipm.orbitalEnergy(lipm.evolve(s, p, t), p);
-    EXPECT_LT((e - e0).norm(), 1e-10 * (1.0 + std::exp(2 * lipm.omega() * t)))
-        << t;
+    EXPECT_LT((e - e0).norm(), 1e-10 * (1.0 + std::exp(2 * lipm.omega() * t))) << t;
   }
 }
 
@@ -106,18 +102,12 @@ TEST(Lipm, SteppingOntoTheCapturePointComesToRest) {
     const double decay = std::exp(-lipm.omega() * t);
     // Rounding: cosh and sinh cancel, so allow a few ulps of cosh(w t) times
     // the offset.
-    const double rounding =
-        1e-15 * std::cosh(lipm.omega() * t) * capture.norm();
-    EXPECT_LT((exact.position - capture).norm(),
-              1.01 * decay * capture.norm() + rounding)
-        << t;
-    EXPECT_LT(exact.velocity.norm(),
-              1.01 * decay * s.velocity.norm() + rounding * lipm.omega())
+    const double rounding = 1e-15 * std::cosh(lipm.omega() * t) * capture.norm();
+    EXPECT_LT((exact.position - capture).norm(), 1.01 * decay * capture.norm() + rounding) << t;
+    EXPECT_LT(exact.velocity.norm(), 1.01 * decay * s.velocity.norm() + rounding * lipm.omega())
         << t;
     // RK4 (step 0.3 ms) has its own error, which the unstable mode amplifies.
-    EXPECT_LT((numeric.position - capture).norm(),
-              1.01 * decay * capture.norm() + 1e-6)
-        << t;
+    EXPECT_LT((numeric.position - capture).norm(), 1.01 * decay * capture.norm() + 1e-6) << t;
   }
   EXPECT_LT(lipm.evolve(s, capture, 6.0).velocity.norm(), 1e-4);
 
@@ -129,10 +119,9 @@ TEST(Lipm, SteppingOntoTheCapturePointComesToRest) {
     const double distance = (lipm.capturePoint(later) - p).norm();
     EXPECT_GT(distance, 100.0 * std::abs(shortfall)) << shortfall;
     EXPECT_GT(later.velocity.norm(), s.velocity.norm()) << shortfall;
-    if (shortfall >
-        0) { // stepped short: the CoM passes over the foot and keeps going
+    if (shortfall > 0) {  // stepped short: the CoM passes over the foot and keeps going
       EXPECT_GT((later.position - p).dot(s.velocity), 0.0);
-    } else { // stepped too far: the CoM falls back before reaching the foot
+    } else {  // stepped too far: the CoM falls back before reaching the foot
       EXPECT_LT((later.position - p).dot(s.velocity), 0.0);
     }
   }
@@ -144,17 +133,15 @@ TEST(Lipm, InvalidConfigThrowsNamingTheParameter) {
       Lipm lipm({bad, 9.81});
       FAIL() << "no throw";
     } catch (const walk::Error &e) {
-      EXPECT_NE(std::string(e.what()).find("com_height"), std::string::npos)
-          << e.what();
+      EXPECT_NE(std::string(e.what()).find("com_height"), std::string::npos) << e.what();
     }
     try {
       Lipm lipm({0.8, bad});
       FAIL() << "no throw";
     } catch (const walk::Error &e) {
-      EXPECT_NE(std::string(e.what()).find("gravity"), std::string::npos)
-          << e.what();
+      EXPECT_NE(std::string(e.what()).find("gravity"), std::string::npos) << e.what();
     }
   }
 }
 
-} // namespace
+}  // namespace

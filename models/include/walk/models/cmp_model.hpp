@@ -33,7 +33,7 @@ struct CmpModelConfig {
 
 /// Immutable CMP model.
 class CmpModel {
-public:
+ public:
   /// Throws walk::Error naming the parameter if mass or gravity is not finite
   /// and > 0.
   explicit CmpModel(const CmpModelConfig &config = {});
@@ -51,27 +51,24 @@ public:
   /// [m/s^2] for the CoM x (2) at height z > 0 with vertical acceleration zdd,
   /// ZMP p (2) and hip torque tau (2).
   Eigen::Vector2d acceleration(const Eigen::Vector2d &com, double height,
-                               double vertical_acceleration,
-                               const Eigen::Vector2d &zmp,
+                               double vertical_acceleration, const Eigen::Vector2d &zmp,
                                const Eigen::Vector2d &hip_torque) const;
 
   /// CMP = p - tau / F_z (2) [m].
-  Eigen::Vector2d cmp(const Eigen::Vector2d &zmp,
-                      const Eigen::Vector2d &hip_torque,
+  Eigen::Vector2d cmp(const Eigen::Vector2d &zmp, const Eigen::Vector2d &hip_torque,
                       double vertical_acceleration) const {
     return zmp - hip_torque / normalForce(vertical_acceleration);
   }
 
   /// Hip torque that places the CMP at `cmp` for the ZMP p: tau = F_z (p - cmp)
   /// (2) [N m].
-  Eigen::Vector2d hipTorque(const Eigen::Vector2d &zmp,
-                            const Eigen::Vector2d &cmp,
+  Eigen::Vector2d hipTorque(const Eigen::Vector2d &zmp, const Eigen::Vector2d &cmp,
                             double vertical_acceleration) const {
     return normalForce(vertical_acceleration) * (zmp - cmp);
   }
 
-private:
+ private:
   CmpModelConfig config_;
 };
 
-} // namespace walk
+}  // namespace walk

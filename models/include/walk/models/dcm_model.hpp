@@ -29,13 +29,13 @@ namespace walk {
 
 /// State of the cascade (world x-y).
 struct DcmState {
-  Eigen::Vector2d com = Eigen::Vector2d::Zero(); ///< x (2) [m]
-  Eigen::Vector2d dcm = Eigen::Vector2d::Zero(); ///< xi (2) [m]
+  Eigen::Vector2d com = Eigen::Vector2d::Zero();  ///< x (2) [m]
+  Eigen::Vector2d dcm = Eigen::Vector2d::Zero();  ///< xi (2) [m]
 };
 
 /// Immutable DCM model built on the LIPM parameters.
 class DcmModel {
-public:
+ public:
   /// Throws walk::Error if the LIPM parameters are not valid (see Lipm).
   explicit DcmModel(const LipmConfig &config = {});
 
@@ -44,53 +44,47 @@ public:
   double omega() const { return omega_; }
 
   /// DCM xi = x + xd / w [m].
-  Eigen::Vector2d dcm(const Eigen::Vector2d &com,
-                      const Eigen::Vector2d &com_velocity) const {
+  Eigen::Vector2d dcm(const Eigen::Vector2d &com, const Eigen::Vector2d &com_velocity) const {
     return com + com_velocity / omega_;
   }
   /// CoM velocity xd = -w (x - xi) [m/s].
-  Eigen::Vector2d comVelocity(const Eigen::Vector2d &com,
-                              const Eigen::Vector2d &dcm) const {
+  Eigen::Vector2d comVelocity(const Eigen::Vector2d &com, const Eigen::Vector2d &dcm) const {
     return -omega_ * (com - dcm);
   }
   /// DCM velocity xid = w (xi - p) [m/s].
-  Eigen::Vector2d dcmVelocity(const Eigen::Vector2d &dcm,
-                              const Eigen::Vector2d &zmp) const {
+  Eigen::Vector2d dcmVelocity(const Eigen::Vector2d &dcm, const Eigen::Vector2d &zmp) const {
     return omega_ * (dcm - zmp);
   }
   /// ZMP that realises a DCM velocity: p = xi - xid / w [m].
-  Eigen::Vector2d zmp(const Eigen::Vector2d &dcm,
-                      const Eigen::Vector2d &dcm_velocity) const {
+  Eigen::Vector2d zmp(const Eigen::Vector2d &dcm, const Eigen::Vector2d &dcm_velocity) const {
     return dcm - dcm_velocity / omega_;
   }
 
   /// State after t >= 0 [s] with the ZMP held at `zmp` (closed form above).
-  DcmState evolve(const DcmState &initial, const Eigen::Vector2d &zmp,
-                  double t) const;
+  DcmState evolve(const DcmState &initial, const Eigen::Vector2d &zmp, double t) const;
 
   /// DCM at the start of a phase of duration t [s] with constant ZMP p that
   /// ends at xi_end: xi_start = p + (xi_end - p) e^{-w t} (the backward
   /// recursion of the DCM planner).
-  Eigen::Vector2d dcmAtStart(const Eigen::Vector2d &zmp,
-                             const Eigen::Vector2d &dcm_end, double t) const;
+  Eigen::Vector2d dcmAtStart(const Eigen::Vector2d &zmp, const Eigen::Vector2d &dcm_end,
+                             double t) const;
 
   /// The constant ZMP that moves the DCM from xi_start to xi_end in t > 0 [s]:
   /// p = (xi_end - xi_start e^{w t}) / (1 - e^{w t}).
-  Eigen::Vector2d constantZmp(const Eigen::Vector2d &dcm_start,
-                              const Eigen::Vector2d &dcm_end, double t) const;
+  Eigen::Vector2d constantZmp(const Eigen::Vector2d &dcm_start, const Eigen::Vector2d &dcm_end,
+                              double t) const;
 
   /// One exact step of xd = -w (x - xi) over dt > 0 [s] with xi linear from
   /// xi_start to xi_end within the step: x(dt) = e^{-w dt} x + (1 - e^{-w dt})
   /// xi_start
   ///                         + (xi_end - xi_start) (1 - (1 - e^{-w dt}) / (w
   ///                         dt)).
-  Eigen::Vector2d comStep(const Eigen::Vector2d &com,
-                          const Eigen::Vector2d &dcm_start,
+  Eigen::Vector2d comStep(const Eigen::Vector2d &com, const Eigen::Vector2d &dcm_start,
                           const Eigen::Vector2d &dcm_end, double dt) const;
 
-private:
+ private:
   Lipm lipm_;
   double omega_ = 0.0;
 };
 
-} // namespace walk
+}  // namespace walk

@@ -33,14 +33,14 @@ struct LipmConfig {
 
 /// Horizontal CoM state of the LIPM (world x-y).
 struct LipmState {
-  Eigen::Vector2d position = Eigen::Vector2d::Zero(); ///< x (2) [m]
-  Eigen::Vector2d velocity = Eigen::Vector2d::Zero(); ///< xd (2) [m/s]
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< x (2) [m]
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< xd (2) [m/s]
 };
 
 /// Immutable LIPM: dynamics, closed-form solution, capture point and orbital
 /// energy.
 class Lipm {
-public:
+ public:
   /// Throws walk::Error naming the parameter if com_height or gravity is not
   /// finite and > 0.
   explicit Lipm(const LipmConfig &config = {});
@@ -52,15 +52,13 @@ public:
   double omega() const { return omega_; }
 
   /// CoM acceleration xdd = w^2 (x - p) (2) [m/s^2] for the ZMP p (2) [m].
-  Eigen::Vector2d acceleration(const Eigen::Vector2d &position,
-                               const Eigen::Vector2d &zmp) const {
+  Eigen::Vector2d acceleration(const Eigen::Vector2d &position, const Eigen::Vector2d &zmp) const {
     return omega_ * omega_ * (position - zmp);
   }
 
   /// State at time t >= 0 [s] from `initial` with the ZMP held at `zmp` (closed
   /// form above).
-  LipmState evolve(const LipmState &initial, const Eigen::Vector2d &zmp,
-                   double t) const;
+  LipmState evolve(const LipmState &initial, const Eigen::Vector2d &zmp, double t) const;
 
   /// Instantaneous capture point xi = x + xd / w (2) [m]: stepping onto it (ZMP
   /// held there) brings the LIPM to rest over it.
@@ -70,12 +68,11 @@ public:
 
   /// Orbital energy per axis E = xd^2 / 2 - w^2 (x - p)^2 / 2 (2) [m^2/s^2]
   /// about the ZMP p.
-  Eigen::Vector2d orbitalEnergy(const LipmState &state,
-                                const Eigen::Vector2d &zmp) const;
+  Eigen::Vector2d orbitalEnergy(const LipmState &state, const Eigen::Vector2d &zmp) const;
 
-private:
+ private:
   LipmConfig config_;
   double omega_ = 0.0;
 };
 
-} // namespace walk
+}  // namespace walk

@@ -1,0 +1,93 @@
+#include "walk/planners/capture_point.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <string>
+
+#include "walk/core/error.hpp"
+
+namespace walk {
+
+namespace {
+
+void requirePositive(double value, const char* name) {
+  if (!std::isfinite(value) || value <= 0.0) {
+    throw Error(std::string("CapturePointConfig.") + name + ": expected a finite number > 0, got " +
+                std::to_string(value));
+  }
+}
+
+}  // namespace
+
+CapturePoint::CapturePoint(const CapturePointConfig& config)
+    : config_(config), lipm_({config.com_height, config.gravity}) {
+  requirePositive(config.sole_length, "sole_length");
+  requirePositive(config.sole_width, "sole_width");
+  requirePositive(config.max_step_length, "max_step_length");
+  requirePositive(config.step_time, "step_time");
+  if (config.max_steps < 0 || config.max_steps > kMaxSteps) {
+    throw Error("CapturePointConfig.max_steps: expected 0.." + std::to_string(kMaxSteps) +
+                ", got " + std::to_string(config.max_steps));
+  }
+  if (config.reach_vertices < 8 || config.reach_vertices > 64 || config.reach_vertices % 4 != 0) {
+    throw Error("CapturePointConfig.reach_vertices: expected a multiple of 4 in 8..64, got " +
+                std::to_string(config.reach_vertices));
+  }
+  const Eigen::Vector2d half(0.5 * config.sole_length, 0.5 * config.sole_width);
+  sole_ = CaptureRegion::rectangle(-half, half);
+  reach_ = CaptureRegion::regularPolygon(Eigen::Vector2d::Zero(), config.max_step_length,
+                                         config.reach_vertices);
+  const double decay = std::exp(-lipm_.omega() * config.step_time);
+  regions_[0] = sole_;
+  const CaptureRegion sole_part = sole_.scaled(1.0 - decay);
+  for (int n = 0; n <= config.max_steps; ++n) {
+    targets_[n] = CaptureRegion::minkowskiSum(reach_, regions_[n]);
+    if (n < config.max_steps) {
+      regions_[n + 1] = CaptureRegion::minkowskiSum(targets_[n].scaled(decay), sole_part);
+    }
+    if (targets_[n].overflow() || regions_[n].overflow()) {
+      throw Error("CapturePointConfig.reach_vertices: capture regions exceed " +
+                  std::to_string(CaptureRegion::kMaxVertices) + " vertices");
+    }
+  }
+}
+
+Eigen::Vector2d CapturePoint::afterTime(const Eigen::Vector2d& capture_point,
+                                        const Eigen::Vector2d& zmp, double t) const {
+  return zmp + (capture_point - zmp) * std::exp(lipm_.omega() * t);
+}
+
+Eigen::Vector2d CapturePoint::footOffset(const LipmState& state, const StanceFoot& stance) const {
+  return Eigen::Rotation2Dd(-stance.yaw) * (instantaneous(state) - stance.position);
+}
+
+bool CapturePoint::isCapturable(const LipmState& state, const StanceFoot& stance, int n,
+                                double tol) const {
+  if (n < 0) return false;
+  if (n > config_.max_steps) n = config_.max_steps;
+  return regions_[n].contains(footOffset(state, stance), tol);
+}
+
+int CapturePoint::stepsToCapture(const LipmState& state, const StanceFoot& stance,
+                                 double tol) const {
+  const Eigen::Vector2d offset = footOffset(state, stance);
+  if (!offset.allFinite()) return -1;
+  for (int n = 0; n <= config_.max_steps; ++n) {
+    if (regions_[n].contains(offset, tol)) return n;
+  }
+  return -1;
+}
+
+CaptureRegion CapturePoint::captureRegion(const LipmState& state, const StanceFoot& stance,
+                                          int n) const {
+  if (n < 1 || n > config_.max_steps) return CaptureRegion();
+  const double grow = std::exp(lipm_.omega() * config_.step_time);
+  const Eigen::Vector2d offset = footOffset(state, stance);
+  // ICPs at touch-down (foot frame): grow xi + (1 - grow) S, then the step s must leave
+  // y - s in D_{n-1}, i.e. s in y + (-D_{n-1}), and be reachable.
+  const CaptureRegion touchdown = sole_.scaled(1.0 - grow).translated(grow * offset);
+  const CaptureRegion steps = CaptureRegion::minkowskiSum(touchdown, regions_[n - 1].scaled(-1.0));
+  return CaptureRegion::intersection(steps, reach_).transformed(stance.yaw, stance.position);
+}
+
+}  // namespace walk
