@@ -25,6 +25,8 @@ std::string summaryJson(const Scenario& scenario, const RunResult& r,
   j["final_base_position"] = {r.final_base_position.x(), r.final_base_position.y(),
                               r.final_base_position.z()};
   j["final_com"] = {r.final_com.x(), r.final_com.y(), r.final_com.z()};
+  j["max_com_displacement"] = r.max_com_displacement;
+  j["max_base_tilt"] = r.max_base_tilt;
   j["log"] = log_path;
   return j.dump(2) + "\n";
 }

@@ -1,5 +1,6 @@
 #include "walk/sim/simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -90,6 +91,7 @@ Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller>
 
   const Eigen::Vector3d b = robot_->basePose().translation();
   initial_height_ = b.z() - world_->terrainHeight(b.x(), b.y());
+  initial_com_ = robot_->centerOfMass();
 
   sensor_reader_->read(0.0, sensors_);
   ControllerContext context;
@@ -152,12 +154,15 @@ bool Simulation::step(CsvLog* log) {
     stopped_ = true;
     return false;
   }
-  // Fall.
+  // Excursions and fall.
+  const Eigen::Isometry3d base = robot_->basePose();
+  const double tilt = std::acos(std::clamp(base.linear()(2, 2), -1.0, 1.0));
+  result_.max_base_tilt = std::max(result_.max_base_tilt, tilt);
+  result_.max_com_displacement = std::max(
+      result_.max_com_displacement, (robot_->centerOfMass() - initial_com_).head<2>().norm());
   if (!result_.fell && setup_.robot.base == BaseType::Floating) {
-    const Eigen::Isometry3d base = robot_->basePose();
     const Eigen::Vector3d p = base.translation();
     const double height = p.z() - world_->terrainHeight(p.x(), p.y());
-    const double tilt = std::acos(std::clamp(base.linear()(2, 2), -1.0, 1.0));
     const bool low = setup_.run.fall_height_ratio > 0 &&
                      height < setup_.run.fall_height_ratio * initial_height_;
     if (low || tilt > setup_.run.fall_tilt) {

@@ -4,7 +4,8 @@
 ///
 /// Keys: scenario, name, robot, seed, status (completed | fell | diverged | controller_failed),
 /// fell, fall_time, message, duration (simulated, s), steps, time_step, control_rate,
-/// wall_time (s), real_time_factor, solver_messages, final_base_position, final_com, log.
+/// wall_time (s), real_time_factor, solver_messages, final_base_position, final_com,
+/// max_com_displacement (horizontal, m), max_base_tilt (rad), log.
 
 #include <string>
 

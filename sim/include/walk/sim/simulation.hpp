@@ -69,6 +69,10 @@ struct RunResult {
   std::int64_t solver_messages = 0;  ///< ODE solver warnings while stepping
   Eigen::Vector3d final_base_position = Eigen::Vector3d::Zero();
   Eigen::Vector3d final_com = Eigen::Vector3d::Zero();
+  /// Largest horizontal distance of the CoM from its initial position over the run [m].
+  double max_com_displacement = 0.0;
+  /// Largest tilt of the base z axis from vertical over the run [rad].
+  double max_base_tilt = 0.0;
 };
 
 /// Everything a run is made of.
@@ -121,6 +125,7 @@ class Simulation {
   std::vector<std::int64_t> push_begin_, push_end_;
   std::int64_t control_steps_ = 1, log_steps_ = 1, total_steps_ = 0;
   double initial_height_ = 0.0;
+  Eigen::Vector3d initial_com_ = Eigen::Vector3d::Zero();
   RunResult result_;
   bool stopped_ = false;
 };
