@@ -88,13 +88,13 @@ double energyDrift(double h) {
 }
 
 TEST(Robot, FrictionlessPendulumEnergyDriftShrinksWithStepSize) {
-  // Stated bound: relative energy error below 2 % at h = 1 ms over 3 s, and smaller for every
-  // halving of h (ODE's semi-implicit Euler has an O(h) energy error).
+  // Stated bound: relative energy error below 0.5 % at h = 1 ms over 3 s, and about halved by
+  // every halving of h (ODE's semi-implicit Euler has an O(h) energy error; measured 2.1e-3,
+  // 1.0e-3, 5.2e-4).
   const double d1 = energyDrift(1e-3), d2 = energyDrift(5e-4), d4 = energyDrift(2.5e-4);
-  EXPECT_LT(d1, 0.02);
-  EXPECT_LT(d2, d1);
-  EXPECT_LT(d4, d2);
-  EXPECT_LT(d4, 0.7 * d1);
+  EXPECT_LT(d1, 5e-3);
+  EXPECT_LT(d2, 0.6 * d1);
+  EXPECT_LT(d4, 0.6 * d2);
 }
 
 TEST(Robot, ServoHoldsAgainstGravityWithTheStaticTorque) {
