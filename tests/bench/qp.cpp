@@ -13,16 +13,20 @@ namespace {
 using walk::QpResult;
 using walk::QpStatus;
 
-// The benchmark problem: n variables, m one-sided inequalities C x <= ub, box bounds on half of
-// the variables; two slightly different copies (gradient and bounds perturbed) so that a warm
-// start re-solves a perturbed problem, as in a control loop.
+// The benchmark problem: n variables, m one-sided inequalities C x <= ub and no bounds
+// (range(2) = 0, the "60 variables and 100 inequalities"), or in addition box bounds on
+// half of the variables and a gradient three times larger (range(2) = 1, "hard": almost n
+// constraints active). Two slightly different copies (gradient and bounds perturbed) so that a
+// warm start re-solves a perturbed problem, as in a control loop.
 struct Pair {
   walk::test::RandomQp a, b;
 };
 
-Pair makePair(int n, int m, unsigned seed) {
+Pair makePair(int n, int m, unsigned seed, bool hard) {
   walk::test::RandomQpOptions o;
   o.only_upper = true;
+  o.bound_fraction = hard ? 0.5 : 0.0;
+  o.gradient_scale = hard ? 3.0 : 1.0;
   Pair p{walk::test::makeRandomQp(n, m, seed, o), {}};
   p.b = p.a;
   std::mt19937 rng(seed + 1000);
@@ -42,8 +46,10 @@ void counters(benchmark::State& state, const QpResult& r, int n, int m) {
 
 void BM_ActiveSetCold(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
-  const Pair p = makePair(n, m, 42);
-  walk::ActiveSetQpSolver solver(n, m);
+  const Pair p = makePair(n, m, 42, state.range(2) != 0);
+  walk::QpSettings settings;
+  settings.reuse_factorization = state.range(3) != 0;
+  walk::ActiveSetQpSolver solver(n, m, settings);
   QpResult r;
   if (solver.solve(p.a.ref(), r) != QpStatus::Optimal) state.SkipWithError("not optimal");
   bool flip = false;
@@ -57,7 +63,7 @@ void BM_ActiveSetCold(benchmark::State& state) {
 
 void BM_ActiveSetWarm(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
-  const Pair p = makePair(n, m, 42);
+  const Pair p = makePair(n, m, 42, state.range(2) != 0);
   walk::ActiveSetQpSolver solver(n, m);
   QpResult r;
   if (solver.solve(p.a.ref(), r) != QpStatus::Optimal) state.SkipWithError("not optimal");
@@ -72,7 +78,7 @@ void BM_ActiveSetWarm(benchmark::State& state) {
 
 void BM_Ipopt(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
-  const Pair p = makePair(n, m, 42);
+  const Pair p = makePair(n, m, 42, state.range(2) != 0);
   walk::IpoptQpSolver solver(n, m);
   QpResult r;
   if (solver.solve(p.a.ref(), r) != QpStatus::Optimal) state.SkipWithError("not optimal");
@@ -87,8 +93,20 @@ void BM_Ipopt(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_ActiveSetCold)->Args({60, 100})->Args({12, 20})->Args({30, 60})->Args({150, 300})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ActiveSetWarm)->Args({60, 100})->Args({12, 20})->Args({30, 60})->Args({150, 300})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Ipopt)->Args({60, 100})->Args({12, 20})->Unit(benchmark::kMicrosecond);
+// Args: {n, m, hard} (and for the cold solve: reuse of the factorisation of the unchanged H;
+// 0 = factorise H on every solve).
+BENCHMARK(BM_ActiveSetCold)
+    ->ArgNames({"n", "m", "hard", "reuse"})
+    ->Args({60, 100, 0, 0})->Args({60, 100, 0, 1})->Args({60, 100, 1, 0})->Args({60, 100, 1, 1})
+    ->Args({12, 20, 0, 1})->Args({30, 60, 0, 1})->Args({150, 300, 0, 1})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActiveSetWarm)
+    ->ArgNames({"n", "m", "hard"})
+    ->Args({60, 100, 0})->Args({60, 100, 1})->Args({12, 20, 0})->Args({30, 60, 0})->Args({150, 300, 0})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Ipopt)
+    ->ArgNames({"n", "m", "hard"})
+    ->Args({60, 100, 0})->Args({60, 100, 1})->Args({12, 20, 0})
+    ->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -348,7 +348,9 @@ TEST(QpSolver, DuplicatedEqualitiesAndDegenerateVertex) {
 // Warm start.
 
 TEST(QpSolver, WarmStartGivesColdSolution) {
-  ActiveSetQpSolver warm(60, 120), cold(60, 120);
+  QpSettings no_reuse;
+  no_reuse.reuse_factorization = false;
+  ActiveSetQpSolver warm(60, 120), cold(60, 120, no_reuse);
   QpResult rw, rc;
   long warm_iterations = 0, cold_iterations = 0;
   std::mt19937 rng(7);
@@ -378,6 +380,23 @@ TEST(QpSolver, WarmStartGivesColdSolution) {
   }
   // Warm starts need fewer active-set changes in total.
   EXPECT_LT(warm_iterations, cold_iterations);
+}
+
+TEST(QpSolver, FactorisationReusedOnlyForIdenticalHessian) {
+  // One solver sees H, then a slightly changed H (same size), then H again; each solution must
+  // equal that of a fresh solver.
+  ActiveSetQpSolver reused(30, 60);
+  QpResult r, fresh;
+  auto q = test::makeRandomQp(30, 60, 9);
+  for (int round = 0; round < 3; ++round) {
+    if (round == 1) q.H(3, 4) = q.H(4, 3) = q.H(4, 3) + 0.05;
+    if (round == 2) q.H(3, 4) = q.H(4, 3) = q.H(4, 3) - 0.05;
+    ASSERT_EQ(reused.solve(q.ref(), r, true), QpStatus::Optimal);
+    ActiveSetQpSolver once(30, 60);
+    ASSERT_EQ(once.solve(q.ref(), fresh), QpStatus::Optimal);
+    EXPECT_LE((r.x - fresh.x).cwiseAbs().maxCoeff(), 1e-10) << round;
+    expectKkt(q.ref(), r, "reuse round " + std::to_string(round));
+  }
 }
 
 TEST(QpSolver, WarmStartAfterSizeChangeIsCold) {

@@ -43,7 +43,10 @@ struct ActiveSetQpSolver::Workspace {
         active_eq(nmax),
         state(mmax + nmax),
         prev_id(nmax),
-        prev_sign(nmax) {}
+        prev_sign(nmax),
+        hh(nmax),
+        H_cached(nmax, nmax),
+        J_cached(nmax, nmax) {}
 
   Eigen::MatrixXd L;  // (nmax x nmax) Cholesky factor of H, lower triangle
   Eigen::MatrixXd J;  // (nmax x nmax) L^-T Q: first q columns span the active normals
@@ -64,9 +67,13 @@ struct ActiveSetQpSolver::Workspace {
   Eigen::VectorXi state;  // (mmax + nmax) qp_active value per constraint id, 3 = redundant eq.
   Eigen::VectorXi prev_id;    // (nmax) active set of the previous solve
   Eigen::VectorXi prev_sign;  // (nmax)
+  Eigen::VectorXd hh;         // (nmax) Householder scratch J2 v
   int prev_q = 0;
   int prev_n = -1;
   int prev_m = -1;
+  Eigen::MatrixXd H_cached;  // (nmax x nmax) H of the last factorisation
+  Eigen::MatrixXd J_cached;  // (nmax x nmax) its L^-T
+  int cached_n = -1;         // size of the cached factorisation, -1 for none
 };
 
 namespace {
@@ -119,6 +126,13 @@ class GoldfarbIdnani {
 };
 
 bool GoldfarbIdnani::factorize() {
+  // Re-use the factor of the previous solve if H is bit-identical (the control-loop case).
+  if (s_.reuse_factorization && w_.cached_n == n_ &&
+      (w_.H_cached.topLeftCorner(n_, n_).array() == p_.H.array()).all()) {
+    w_.J.topLeftCorner(n_, n_) = w_.J_cached.topLeftCorner(n_, n_);
+    return true;
+  }
+  w_.cached_n = -1;
   auto L = w_.L.topLeftCorner(n_, n_);
   L = p_.H;
   // In-place Cholesky on the workspace block (no allocation).
@@ -128,13 +142,25 @@ bool GoldfarbIdnani::factorize() {
   const double dmax = L.diagonal().cwiseAbs().maxCoeff();
   const double dmin = L.diagonal().cwiseAbs().minCoeff();
   if (!(dmin > 1e-8 * dmax) || !std::isfinite(dmax)) return false;
-  // J = L^-T (upper triangular): column k solves L' j_k = e_k, nonzero in rows 0..k only.
-  auto J = w_.J.topLeftCorner(n_, n_);
-  J.setZero();
-  for (int k = 0; k < n_; ++k) {
-    J(k, k) = 1.0;
-    L.topLeftCorner(k + 1, k + 1).transpose().template triangularView<Eigen::Upper>().solveInPlace(
-        J.col(k).head(k + 1));
+  // J = L^-T (upper triangular) as the transpose of X = L^-1, whose column j solves L x = e_j by
+  // forward substitution in axpy form down contiguous columns of L (R is free scratch here).
+  auto X = w_.R.topLeftCorner(n_, n_);
+  for (int j = 0; j < n_; ++j) {
+    auto x = X.col(j);
+    x.head(j).setZero();
+    x.tail(n_ - j).setZero();
+    x[j] = 1.0;
+    for (int k = j; k < n_; ++k) {
+      const double xk = x[k] / L(k, k);
+      x[k] = xk;
+      if (xk != 0.0) x.tail(n_ - k - 1) -= xk * L.col(k).tail(n_ - k - 1);
+    }
+  }
+  w_.J.topLeftCorner(n_, n_) = X.transpose();
+  if (s_.reuse_factorization) {
+    w_.H_cached.topLeftCorner(n_, n_) = p_.H;
+    w_.J_cached.topLeftCorner(n_, n_) = w_.J.topLeftCorner(n_, n_);
+    w_.cached_n = n_;
   }
   return true;
 }
@@ -161,26 +187,24 @@ double GoldfarbIdnani::directions(int id, int a) {
 }
 
 void GoldfarbIdnani::addToActiveSet(int id, int a, bool equality) {
-  // Rotate d(q..n-1) into d(q) with Givens rotations applied to the columns of J, so that
-  // J' n_new = [R_col; 0]; columns 0..q-1 of J are unchanged.
-  double* d = w_.d.data();
-  for (int j = n_ - 1; j > q_; --j) {
-    const double dj = d[j];
-    if (dj == 0.0) continue;
-    const double di = d[j - 1];
-    const double h = std::hypot(di, dj);
-    const double c = di / h;
-    const double s = dj / h;
-    d[j - 1] = h;
-    d[j] = 0.0;
-    double* a0 = w_.J.col(j - 1).data();
-    double* a1 = w_.J.col(j).data();
-    for (int i = 0; i < n_; ++i) {
-      const double t0 = a0[i];
-      const double t1 = a1[i];
-      a0[i] = c * t0 + s * t1;
-      a1[i] = c * t1 - s * t0;
+  // Map d(q..n-1) onto its first entry with one Householder reflection P = I - tau v v'
+  // applied to the columns q..n-1 of J (J2 <- J2 P), so that J' n_new = [R_col; 0]; columns
+  // 0..q-1 of J are unchanged. P d2 = beta e_1 with beta = -sign(d_q) |d2|.
+  const int nf = n_ - q_;
+  if (nf > 1) {
+    auto v = w_.d.segment(q_, nf);
+    const double norm = v.norm();
+    const double beta = v[0] > 0.0 ? -norm : norm;
+    v[0] -= beta;
+    const double vtv = v.squaredNorm();
+    if (vtv > 0.0) {
+      auto J2 = w_.J.block(0, q_, n_, nf);
+      auto tmp = w_.hh.head(n_);
+      tmp.noalias() = J2 * v;
+      J2.noalias() -= (2.0 / vtv) * tmp * v.transpose();
     }
+    w_.d[q_] = beta;
+    v.tail(nf - 1).setZero();
   }
   w_.R.col(q_).head(q_ + 1) = w_.d.head(q_ + 1);
   w_.active_id[q_] = id;
@@ -206,7 +230,7 @@ void GoldfarbIdnani::dropFromActiveSet(int k) {
     const double a = w_.R(j, j);
     const double b = w_.R(j + 1, j);
     if (b == 0.0) continue;
-    const double h = std::hypot(a, b);
+    const double h = std::sqrt(a * a + b * b);  // |a|, |b| far from overflow here
     const double c = a / h;
     const double s = b / h;
     w_.R(j, j) = h;

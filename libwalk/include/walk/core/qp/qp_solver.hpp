@@ -43,6 +43,10 @@ struct QpSettings {
   double dependence_tolerance = 1e-12;
   /// Bounds with magnitude at or above this value are treated as infinite (no bound).
   double infinity = 1e20;
+  /// Active-set backend: keep H and its factor J = L^-T from the last solve and skip the
+  /// O(n^3) factorisation when the next H is bit-identical (costs 2 n^2 memory and an n^2
+  /// comparison per solve).
+  bool reuse_factorization = true;
 };
 
 /// Values of QpResult::active_constraints and QpResult::active_bounds.
@@ -81,7 +85,8 @@ class QpSolver {
 /// normals N up to date with Givens rotations; an active constraint whose multiplier would turn
 /// negative is dropped. The dual objective rises monotonically; an unbounded dual step (no
 /// blocking multiplier, new normal dependent on the active ones) proves infeasibility.
-/// Cost per solve: one Cholesky factorisation (n^3/3) and one triangular inverse (n^3/6), then
+/// Cost per solve: one Cholesky factorisation (n^3/3) and one triangular inverse (n^3/6), skipped
+/// when H is bit-identical to the previous solve's (QpSettings::reuse_factorization), then
 /// O(n^2 + m n) per active-set change. All workspace is allocated in the constructor.
 class ActiveSetQpSolver final : public QpSolver {
  public:
