@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -13,6 +15,18 @@
 #include "walk/planners/footstep_plan.hpp"
 #include "walk/planners/pattern_generator.hpp"
 #include "walk/planners/step_schedule.hpp"
+
+// Count heap allocations of the whole process (glibc: interpose malloc in the executable), so
+// that Eigen's allocations are seen as well as operator new.
+extern "C" void* __libc_malloc(std::size_t size);
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+}  // namespace
+extern "C" void* malloc(std::size_t size) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+  return __libc_malloc(size);
+}
 
 namespace {
 
@@ -75,6 +89,21 @@ class PatternGenerators : public ::testing::TestWithParam<Case> {
   FootstepPlan plan_;
   std::unique_ptr<PatternGenerator> generator_;
 };
+
+// generate() allocates nothing once the generator is built.
+TEST_P(PatternGenerators, GenerateAllocatesNothing) {
+  g_allocations = 0;
+  g_counting = true;
+  generator_->generate();
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  // Positive control: building a generator does allocate, so the counter works.
+  g_allocations = 0;
+  g_counting = true;
+  auto other = walk::makePatternGenerator(GetParam().generator, plan_);
+  g_counting = false;
+  EXPECT_GT(g_allocations.load(), 0);
+}
 
 TEST_P(PatternGenerators, SizesTimesAndDcmContract) {
   const auto& p = generator_->pattern();

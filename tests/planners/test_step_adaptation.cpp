@@ -3,10 +3,24 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 
 #include "walk/planners/step_adaptation.hpp"
+
+// Count heap allocations of the whole process (glibc: interpose malloc in the executable), so
+// that Eigen's allocations are seen as well as operator new.
+extern "C" void* __libc_malloc(std::size_t size);
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+}  // namespace
+extern "C" void* malloc(std::size_t size) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+  return __libc_malloc(size);
+}
 
 namespace {
 
@@ -153,6 +167,21 @@ TEST(StepAdaptation, PlanRotatesAndTranslatesWithTheStance) {
   }
   EXPECT_LT((rot * a.final_zmp + shift - b.final_zmp).norm(), 1e-9);
   (void)cp;
+}
+
+// A query allocates nothing.
+TEST(StepAdaptation, SolveAllocatesNothing) {
+  const StepAdaptation adaptation;
+  LipmState s;
+  s.velocity = {0.75, 0.1};
+  const StanceFoot stance{{0.1, 0.2}, 0.3};
+  g_allocations = 0;
+  g_counting = true;
+  const auto result = adaptation.solve(s, stance);
+  g_counting = false;
+  EXPECT_EQ(result.status, StepAdaptationStatus::Captured);
+  EXPECT_GE(result.steps, 1);
+  EXPECT_EQ(g_allocations.load(), 0);
 }
 
 TEST(StepAdaptation, NonFiniteInputIsReported) {
