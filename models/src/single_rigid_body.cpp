@@ -7,6 +7,10 @@
 #include <Eigen/Cholesky>
 
 #include "walk/core/error.hpp"
+#include "walk/core/robot/dynamics.hpp"
+#include "walk/core/robot/kinematics.hpp"
+#include "walk/core/robot/robot_data.hpp"
+#include "walk/core/robot/robot_model.hpp"
 
 namespace walk {
 
@@ -26,6 +30,26 @@ Eigen::Matrix3d rotZ(double yaw) {
 }
 
 }  // namespace
+
+SingleRigidBodyConfig singleRigidBodyFromRobot(const RobotModel& model,
+                                               const Eigen::Ref<const Eigen::VectorXd>& q,
+                                               double gravity) {
+  if (q.size() != model.nq()) {
+    std::ostringstream msg;
+    msg << "singleRigidBodyFromRobot: joint configuration has " << q.size()
+        << " entries, the robot has " << model.nq() << " joints";
+    throw Error(msg.str());
+  }
+  RobotData data(model);
+  forwardKinematics(model, data, Eigen::Isometry3d::Identity(), q);
+  centerOfMass(model, data);
+  SingleRigidBodyConfig cfg;
+  cfg.mass = model.totalMass();
+  const Eigen::Matrix3d I = compositeInertia(model, data);
+  cfg.inertia = 0.5 * (I + I.transpose());
+  cfg.gravity = gravity;
+  return cfg;
+}
 
 SingleRigidBody::SingleRigidBody(const SingleRigidBodyConfig& config) : config_(config) {
   if (!(config.mass > 0.0) || !std::isfinite(config.mass)) {

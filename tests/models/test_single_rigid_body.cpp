@@ -4,9 +4,12 @@
 
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include <walk/core/data_path.hpp>
 #include <walk/core/error.hpp>
+#include <walk/core/robot/robot_model.hpp>
 #include <walk/models/single_rigid_body.hpp>
 
 namespace {
@@ -127,6 +130,23 @@ TEST(SingleRigidBody, ConvexStateRoundTripsRpy) {
   EXPECT_NEAR(x(0), roll, 1e-12);
   EXPECT_NEAR(x(1), pitch, 1e-12);
   EXPECT_NEAR(x(2), yaw, 1e-12);
+}
+
+TEST(SingleRigidBody, MassPropertiesFromTheShippedQuadruped) {
+  const auto robot = walk::RobotModel::fromUrdfFile(walk::dataPath("models/robots/quadruped.urdf"));
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.nq());
+  const walk::SingleRigidBodyConfig cfg = walk::singleRigidBodyFromRobot(robot, q);
+  EXPECT_NEAR(cfg.mass, robot.totalMass(), 1e-12);
+  EXPECT_LT((cfg.inertia - cfg.inertia.transpose()).norm(), 1e-12);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cfg.inertia);
+  EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);
+  // Triangle inequality of principal moments of a rigid body.
+  const Eigen::Vector3d l = eig.eigenvalues();
+  EXPECT_LE(l(2), l(0) + l(1) + 1e-12);
+  const SingleRigidBody model(cfg);  // accepted by the model
+  EXPECT_GT(model.mass(), 0.0);
+  EXPECT_THROW(walk::singleRigidBodyFromRobot(robot, Eigen::VectorXd::Zero(robot.nq() + 1)),
+               walk::Error);
 }
 
 TEST(SingleRigidBody, RejectsBadMassProperties) {

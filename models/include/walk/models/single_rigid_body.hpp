@@ -32,6 +32,15 @@ struct SingleRigidBodyConfig {
   double gravity = 9.81;
 };
 
+class RobotModel;
+
+/// Mass properties of a whole robot lumped into one rigid body: total mass and composite
+/// inertia about the CoM at joint configuration q (nominal stance), in the base axes (base at
+/// the identity orientation). Throws walk::Error if q has the wrong size.
+SingleRigidBodyConfig singleRigidBodyFromRobot(const RobotModel& model,
+                                               const Eigen::Ref<const Eigen::VectorXd>& q,
+                                               double gravity = 9.81);
+
 /// Full rigid-body state for nonlinear simulation (world frame).
 struct RigidBodyState {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< body -> world
