@@ -5,7 +5,8 @@
 //
 // Input (keys other than these are rejected; lengths are checked; [..] = list):
 //   horizon (int, 10), dt (s, 0.03), vary_along_horizon (bool, false),
-//   qp_backend ("active_set" | "ipopt"),
+//   structured_qp (bool, true: the MPC's own solver), qp_backend ("active_set" | "ipopt",
+//   used with structured_qp false),
 //   body:    { mass (kg, 9), inertia ([3] diagonal or [3][3], kg m^2), gravity (m/s^2, 9.81) },
 //   weights: { state ([12] on rpy, p, omega, v), force (R) },
 //   limits:  { mu, f_min, f_max (N) },
@@ -15,7 +16,7 @@
 //   feet_horizon: [N][4][3] per-step foot positions (with vary_along_horizon)
 //   contacts: [N][4] 0/1 per step and leg   or   gait: { name, phase (segments) }  (one required)
 // Output: status, forces [N][4][3] (N, world), first_forces [4][3], cost, qp_objective,
-//   variables, constraints, qp_iterations, kkt_residual, primal_residual, warm_started,
+//   variables, constraints, qp_iterations, kkt_residual, primal_residual, qp_solver,
 //   setup_us, qp_us, solve_us (median over --repeat solves).
 #include <algorithm>
 #include <chrono>
@@ -121,7 +122,8 @@ int run(int argc, char** argv) {
   } catch (const json::parse_error& e) {
     throw walk::Error("walk-mpc: " + input + ": invalid JSON: " + e.what());
   }
-  checkKeys(in, "", {"horizon", "dt", "vary_along_horizon", "qp_backend", "body", "weights",
+  checkKeys(in, "", {"horizon", "dt", "vary_along_horizon", "structured_qp", "qp_backend",
+                     "body", "weights",
                      "limits", "state", "reference", "command", "feet", "feet_horizon",
                      "contacts", "gait"});
 
@@ -135,6 +137,10 @@ int run(int argc, char** argv) {
   if (in.contains("vary_along_horizon")) {
     if (!in["vary_along_horizon"].is_boolean()) fail("vary_along_horizon", "expected true/false");
     cfg.vary_along_horizon = in["vary_along_horizon"].get<bool>();
+  }
+  if (in.contains("structured_qp")) {
+    if (!in["structured_qp"].is_boolean()) fail("structured_qp", "expected true/false");
+    cfg.structured_qp = in["structured_qp"].get<bool>();
   }
   if (in.contains("qp_backend")) {
     if (!in["qp_backend"].is_string()) fail("qp_backend", "expected a string");
@@ -282,7 +288,7 @@ int run(int argc, char** argv) {
   out["qp_iterations"] = sol.qp_iterations;
   out["kkt_residual"] = sol.kkt_residual;
   out["primal_residual"] = sol.primal_residual;
-  out["qp_backend"] = walk::toString(cfg.qp_backend);
+  out["qp_solver"] = cfg.structured_qp ? "structured" : walk::toString(cfg.qp_backend);
   out["setup_us"] = 1e6 * sol.setup_seconds;
   out["qp_us"] = 1e6 * sol.qp_seconds;
   out["solve_us"] = times[times.size() / 2];
