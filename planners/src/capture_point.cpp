@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "walk/core/config/config_node.hpp"
+#include "walk/core/config/number_check.hpp"
 #include "walk/core/error.hpp"
 
 namespace walk {
@@ -18,6 +20,23 @@ void requirePositive(double value, const char* name) {
 }
 
 }  // namespace
+
+void load(const ConfigNode& node, CapturePointConfig& config) {
+  const NumberCheck positive = NumberCheck::positive();
+  node.required("com_height", config.com_height, positive);
+  node.required("gravity", config.gravity, positive);
+  node.required("sole_length", config.sole_length, positive);
+  node.required("sole_width", config.sole_width, positive);
+  node.required("max_step_length", config.max_step_length, positive);
+  node.required("step_time", config.step_time, positive);
+  node.required("max_steps", config.max_steps,
+                NumberCheck::between(0.0, static_cast<double>(CapturePoint::kMaxSteps)));
+  node.required("reach_vertices", config.reach_vertices, NumberCheck::between(8.0, 64.0));
+  if (config.reach_vertices % 4 != 0) {
+    node.child("reach_vertices")
+        .fail("expected a multiple of 4, got " + std::to_string(config.reach_vertices));
+  }
+}
 
 CapturePoint::CapturePoint(const CapturePointConfig& config)
     : config_(config), lipm_({config.com_height, config.gravity}) {

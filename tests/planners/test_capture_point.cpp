@@ -6,6 +6,8 @@
 #include <cmath>
 #include <string>
 
+#include "walk/core/config/config_file.hpp"
+#include "walk/core/config/config_node.hpp"
 #include "walk/core/error.hpp"
 #include "walk/planners/capture_point.hpp"
 
@@ -120,6 +122,50 @@ TEST(CapturePoint, InvalidConfigThrowsNamingTheField) {
   config = {};
   config.max_steps = 9;
   EXPECT_THROW(CapturePoint{config}, walk::Error);
+}
+
+}  // namespace
+
+namespace {
+
+const char* kConfigYaml = R"(
+com_height: 0.85
+gravity: 9.81
+sole_length: 0.2
+sole_width: 0.1
+max_step_length: 0.45
+step_time: 0.35
+max_steps: 2
+reach_vertices: 16
+)";
+
+TEST(CapturePointConfig, StrictYamlLoading) {
+  CapturePointConfig config;
+  walk::loadConfig(walk::ConfigFile::parse(kConfigYaml, "capture.yaml").root(), config);
+  EXPECT_EQ(config.com_height, 0.85);
+  EXPECT_EQ(config.max_step_length, 0.45);
+  EXPECT_EQ(config.max_steps, 2);
+  EXPECT_EQ(config.reach_vertices, 16);
+  auto expectError = [](const std::string& text, const std::string& needle) {
+    CapturePointConfig c;
+    try {
+      walk::loadConfig(walk::ConfigFile::parse(text, "capture.yaml").root(), c);
+      ADD_FAILURE() << "no error for " << needle;
+    } catch (const walk::Error& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("capture.yaml"), std::string::npos) << e.what();
+    }
+  };
+  const std::string text = kConfigYaml;
+  expectError(text + "step_tme: 0.3\n", "step_tme");  // unknown key
+  expectError(text.substr(0, text.find("step_time")) + "max_steps: 2\nreach_vertices: 16\n",
+              "step_time");  // missing key
+  std::string bad = text;
+  bad.replace(bad.find("0.45"), 4, "-0.4");
+  expectError(bad, "max_step_length");
+  bad = text;
+  bad.replace(bad.find("reach_vertices: 16"), 18, "reach_vertices: 18");
+  expectError(bad, "reach_vertices");
 }
 
 }  // namespace

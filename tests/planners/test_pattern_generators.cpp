@@ -76,6 +76,12 @@ FootstepPlan planByName(const std::string& name) {
     }
     return plan;
   }
+  if (name == "fast") {  // short phases and long steps
+    FootstepPlan plan = walk::straightFootstepPlan(8, 0.3, 0.2);
+    plan.timing.single_support = 0.5;
+    plan.timing.double_support = 0.1;
+    return plan;
+  }
   return walk::transformed(walk::defaultFootstepPlan(), Eigen::Vector2d(100.0, -50.0), 0.8);
 }
 
@@ -186,18 +192,29 @@ TEST_P(PatternGenerators, ContinuousZmpAndConsistentCom) {
                    (p.foot_pose[f].col(k + 1).head<3>() - p.foot_pose[f].col(k).head<3>()).norm());
     }
   }
-  // A hand-over moves the ZMP 0.2-0.3 m; a jump would show as one such sample, a continuous
-  // hand-over over the 0.2 s double support stays below 2 m/s.
-  EXPECT_LT(max_zmp_step, 2.0 * T);
-  EXPECT_LT(max_pos_err, 2e-3);       // m/s
-  EXPECT_LT(max_vel_err, 2e-2);       // m/s^2
-  EXPECT_LT(max_foot_step, 2.0 * T);  // feet below 2 m/s
+  // Bounds from the plan: the longest ZMP hand-over d_zmp within a double support T_ds and the
+  // longest swing d_foot within a single support T_ss. A continuous hand-over moves the ZMP by
+  // about d_zmp T / T_ds per sample (a cubic DCM peaks at 1.5 times that), a jump by d_zmp;
+  // the quintic swing peaks at 1.875 d_foot / T_ss.
+  const walk::StepSchedule schedule(plan_);
+  double d_zmp = 0.0, d_foot = 0.0;
+  for (const auto& phase : schedule.phases()) {
+    d_zmp = std::max(d_zmp, (phase.zmp_end - phase.zmp_start).norm());
+    if (phase.swing >= 0) {
+      d_foot = std::max(d_foot, (phase.landing.position - phase.feet[phase.swing].position).norm() +
+                                    2.0 * plan_.swing_height);
+    }
+  }
+  EXPECT_LT(max_zmp_step, std::min(2.0 * d_zmp * T / plan_.timing.double_support, 0.2 * d_zmp));
+  EXPECT_LT(max_pos_err, 2e-3);  // m/s
+  EXPECT_LT(max_vel_err, 2e-2);  // m/s^2
+  EXPECT_LT(max_foot_step, 2.0 * d_foot * T / plan_.timing.single_support);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllGenerators, PatternGenerators, ::testing::ValuesIn([] {
                            std::vector<Case> cases;
                            for (const auto& g : walk::patternGeneratorNames()) {
-                             for (const char* plan : {"default", "turning", "moved"})
+                             for (const char* plan : {"default", "turning", "fast", "moved"})
                                cases.push_back({g, plan});
                            }
                            return cases;

@@ -58,6 +58,12 @@ struct CapturePointConfig {
   int reach_vertices = 32;
 };
 
+class ConfigNode;
+
+/// Strict YAML loading (walk::ConfigNode convention): every field above is a required key of
+/// the same name; unknown keys, non-finite or out-of-range numbers are errors naming the key.
+void load(const ConfigNode& node, CapturePointConfig& config);
+
 /// Pose of the stance foot on the ground.
 struct StanceFoot {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< sole centre (x, y) world [m]
