@@ -91,7 +91,7 @@ void BM_BipedSoles(benchmark::State& state) {
   const walk::PassivityWeights w;
   bool flip = false;
   for (auto _ : state) {
-    dist.solvePassivity({.surfaces = s}, {30, -10, flip ? 600.0 : 590.0}, {25, -30, 5}, w, out);
+    dist.solvePassivity({.surfaces = s}, {150, -60, flip ? 600.0 : 590.0}, {45, -50, 20}, w, out);
     flip = !flip;
     benchmark::DoNotOptimize(out.vertex_forces.data());
   }

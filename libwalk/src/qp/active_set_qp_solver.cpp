@@ -23,6 +23,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Constraint identifiers: id in [0, m) is row id of C, id in [m, m + n) is the bound of variable
 // id - m. Every active constraint is written in the ">=" form a n_id' x >= a b_id with a = +1 for
 // a lower side or an equality and a = -1 for an upper side.
+// Rows of C with at most this many nonzeros are handled as sparse rows.
+constexpr int kSparseRow = 4;
+
 struct ActiveSetQpSolver::Workspace {
   Workspace(int nmax, int mmax)
       : L(nmax, nmax),
@@ -38,6 +41,9 @@ struct ActiveSetQpSolver::Workspace {
         hx(nmax),
         cx(mmax),
         row_scale(mmax),
+        row_nnz(mmax),
+        row_index(kSparseRow * std::max(mmax, 1)),
+        row_value(kSparseRow * std::max(mmax, 1)),
         active_id(nmax),
         active_sign(nmax),
         active_eq(nmax),
@@ -61,6 +67,12 @@ struct ActiveSetQpSolver::Workspace {
   Eigen::VectorXd hx;  // (nmax) H x
   Eigen::VectorXd cx;  // (mmax) C x
   Eigen::VectorXd row_scale;  // (mmax) 1 / |C_j| (0 for a zero row)
+  // Sparse rows of C (at most kSparseRow nonzeros, e.g. friction-pyramid rows): their count
+  // (or -1 for a dense row), column indices and values, row j at j * kSparseRow.
+  Eigen::VectorXi row_nnz;    // (mmax)
+  Eigen::VectorXi row_index;  // (kSparseRow mmax)
+  Eigen::VectorXd row_value;  // (kSparseRow mmax)
+  bool all_rows_sparse = false;
   Eigen::VectorXi active_id;    // (nmax) constraint id of active entry k
   Eigen::VectorXi active_sign;  // (nmax) a = +1 (lower/equality) or -1 (upper)
   Eigen::VectorXi active_eq;    // (nmax) 1 if entry k is an equality (never dropped)
@@ -113,6 +125,20 @@ class GoldfarbIdnani {
   // same factors. Recovers accuracy lost to an ill-conditioned H.
   void iterativeRefinement();
   void finish(QpResult& result, QpStatus status);
+  // cx = C x, by the sparse rows if every row is sparse.
+  void computeCx() {
+    if (w_.all_rows_sparse) {
+      const double* x = w_.x.data();
+      for (int j = 0; j < m_; ++j) {
+        double v = 0.0;
+        for (int e = 0; e < w_.row_nnz[j]; ++e)
+          v += w_.row_value[j * kSparseRow + e] * x[w_.row_index[j * kSparseRow + e]];
+        w_.cx[j] = v;
+      }
+    } else {
+      w_.cx.head(m_).noalias() = p_.C * w_.x.head(n_);
+    }
+  }
 
   const QpProblemRef& p_;
   const QpSettings& s_;
@@ -169,7 +195,16 @@ double GoldfarbIdnani::directions(int id, int a) {
   auto J = w_.J.topLeftCorner(n_, n_);
   auto d = w_.d.head(n_);
   if (id < m_) {
-    d.noalias() = J.transpose() * p_.C.row(id).transpose();
+    const int nnz = w_.row_nnz[id];
+    if (nnz >= 0) {
+      // d = J' c = sum_k c_k J(k, :)' over the nonzeros of the row.
+      d.setZero();
+      for (int e = 0; e < nnz; ++e) {
+        d.noalias() += w_.row_value[id * kSparseRow + e] * J.row(w_.row_index[id * kSparseRow + e]).transpose();
+      }
+    } else {
+      d.noalias() = J.transpose() * p_.C.row(id).transpose();
+    }
   } else {
     d = J.row(id - m_).transpose();
   }
@@ -177,8 +212,17 @@ double GoldfarbIdnani::directions(int id, int a) {
   const int nf = n_ - q_;
   w_.z.head(n_).noalias() = J.rightCols(nf) * d.tail(nf);
   if (q_ > 0) {
-    w_.r.head(q_) = d.head(q_);
-    w_.R.topLeftCorner(q_, q_).template triangularView<Eigen::Upper>().solveInPlace(w_.r.head(q_));
+    // r = R^-1 d1 by back substitution in axpy form down the columns of R.
+    double* r = w_.r.data();
+    for (int i = 0; i < q_; ++i) r[i] = w_.d[i];
+    const double* R = w_.R.data();
+    const Eigen::Index ld = w_.R.outerStride();
+    for (int i = q_ - 1; i >= 0; --i) {
+      const double* Ri = R + i * ld;
+      const double ri = r[i] / Ri[i];
+      r[i] = ri;
+      for (int k = 0; k < i; ++k) r[k] -= ri * Ri[k];
+    }
   }
   const double d2 = d.tail(nf).squaredNorm();
   const double dd = d.squaredNorm();
@@ -320,10 +364,24 @@ QpStatus GoldfarbIdnani::run(QpResult& result, bool warm_start) {
     finish(result, QpStatus::NotConvex);
     return QpStatus::NotConvex;
   }
+  bool all_sparse = true;
   for (int j = 0; j < m_; ++j) {
+    int nnz = 0;
+    for (int i = 0; i < n_; ++i) {
+      const double c = p_.C(j, i);
+      if (c == 0.0) continue;
+      if (nnz < kSparseRow) {
+        w_.row_index[j * kSparseRow + nnz] = i;
+        w_.row_value[j * kSparseRow + nnz] = c;
+      }
+      ++nnz;
+    }
+    w_.row_nnz[j] = nnz <= kSparseRow ? nnz : -1;
+    all_sparse = all_sparse && nnz <= kSparseRow;
     const double nrm = p_.C.row(j).norm();
     w_.row_scale[j] = nrm > 0.0 ? 1.0 / nrm : 0.0;
   }
+  w_.all_rows_sparse = all_sparse;
   state.head(m_ + n_).setZero();
 
   // Unconstrained minimum x = -J J' g.
@@ -389,7 +447,7 @@ QpStatus GoldfarbIdnani::run(QpResult& result, bool warm_start) {
   // Main loop of the dual method.
   for (;;) {
     // Step 1: the most violated constraint (violation scaled by the row norm for the choice).
-    if (m_ > 0) w_.cx.head(m_).noalias() = p_.C * x;
+    if (m_ > 0) computeCx();
     int p = -1;
     int pa = 0;
     double best = 0.0;
