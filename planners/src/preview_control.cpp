@@ -220,4 +220,69 @@ void PreviewController::track(const Eigen::Ref<const Eigen::VectorXd>& reference
   }
 }
 
+void PreviewController::previewSumsXY(const Eigen::Ref<const Eigen::Matrix2Xd>& reference,
+                                      Eigen::Ref<Eigen::Matrix2Xd> sums) const {
+  const Eigen::Index n = reference.cols();
+  if (n == 0 || sums.cols() != n) return;
+  const Eigen::Matrix4d& m = gains_.recursion_matrix;
+  const Eigen::RowVector4d& c = gains_.recursion_output;
+  const Eigen::Vector4d& b = gains_.recursion_input;
+  const Eigen::Vector4d& tail = gains_.recursion_tail;
+  const Eigen::Index horizon = config_.preview_samples;
+  const Eigen::Vector2d last = reference.col(n - 1);
+  // Column 0: x axis, column 1: y axis.
+  Eigen::Matrix<double, 4, 2> w = gains_.recursion_constant * last.transpose();
+  sums.col(n - 1) = (c * w).transpose();
+  for (Eigen::Index k = n - 2; k >= 0; --k) {
+    const Eigen::Index leaving = k + horizon + 1;
+    const Eigen::Vector2d y_leaving = leaving < n ? Eigen::Vector2d(reference.col(leaving)) : last;
+    w = m * w + b * reference.col(k + 1).transpose() - tail * y_leaving.transpose();
+    sums.col(k) = (c * w).transpose();
+  }
+}
+
+void PreviewController::trackXY(const Eigen::Ref<const Eigen::Matrix2Xd>& reference,
+                                const Eigen::Ref<const Eigen::Matrix2Xd>& sums,
+                                const Eigen::Matrix<double, 3, 2>& initial,
+                                Eigen::Ref<Eigen::Matrix3Xd> states_x,
+                                Eigen::Ref<Eigen::Matrix3Xd> states_y,
+                                Eigen::Ref<Eigen::Matrix2Xd> zmp,
+                                Eigen::Ref<Eigen::Matrix2Xd> jerk) const {
+  const Eigen::Index n = reference.cols();
+  if (sums.cols() != n || states_x.cols() != n || states_y.cols() != n || zmp.cols() != n ||
+      jerk.cols() != n) {
+    return;
+  }
+  // Scalar code for the two interleaved axes (Eigen's 3 x 2 expressions are slower here).
+  const Eigen::Matrix3d& a = model_.A();
+  const Eigen::Vector3d& b = model_.B();
+  const double c0 = model_.C()(0), c2 = model_.C()(2);
+  const double ke = gains_.integral;
+  const double k0 = gains_.state(0), k1 = gains_.state(1), k2 = gains_.state(2);
+  const double a01 = a(0, 1), a02 = a(0, 2), a12 = a(1, 2);  // A is unit upper triangular
+  const double b0 = b(0), b1 = b(1), b2 = b(2);
+  double x[2] = {initial(0, 0), initial(0, 1)};
+  double v[2] = {initial(1, 0), initial(1, 1)};
+  double acc[2] = {initial(2, 0), initial(2, 1)};
+  double error_sum[2] = {0.0, 0.0};
+  for (Eigen::Index k = 0; k < n; ++k) {
+    states_x(0, k) = x[0];
+    states_x(1, k) = v[0];
+    states_x(2, k) = acc[0];
+    states_y(0, k) = x[1];
+    states_y(1, k) = v[1];
+    states_y(2, k) = acc[1];
+    for (int i = 0; i < 2; ++i) {
+      const double p = c0 * x[i] + c2 * acc[i];
+      error_sum[i] += p - reference(i, k);
+      const double u = -ke * error_sum[i] - (k0 * x[i] + k1 * v[i] + k2 * acc[i]) - sums(i, k);
+      zmp(i, k) = p;
+      jerk(i, k) = u;
+      x[i] += a01 * v[i] + a02 * acc[i] + b0 * u;
+      v[i] += a12 * acc[i] + b1 * u;
+      acc[i] += b2 * u;
+    }
+  }
+}
+
 }  // namespace walk

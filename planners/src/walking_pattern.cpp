@@ -70,12 +70,12 @@ WalkingPatternGenerator::WalkingPatternGenerator(const FootstepPlan& plan)
       controller_(cartTable(plan_), previewConfig(plan_)) {
   const Eigen::Index n = schedule_.sampleCount(plan_.sample_period);
   pattern_.resize(n);
-  for (int axis = 0; axis < 2; ++axis) {
-    reference_[axis].resize(n);
-    sums_[axis].resize(n);
-    states_[axis].resize(3, n);
-    zmp_[axis].resize(n);
-  }
+  reference_.resize(2, n);
+  sums_.resize(2, n);
+  states_[0].resize(3, n);
+  states_[1].resize(3, n);
+  zmp_.resize(2, n);
+  jerk_.resize(2, n);
 }
 
 void WalkingPatternGenerator::trackAxes() {
@@ -83,19 +83,20 @@ void WalkingPatternGenerator::trackAxes() {
   const double t = plan_.sample_period;
   for (Eigen::Index k = 0; k < n; ++k) pattern_.time(k) = static_cast<double>(k) * t;
   sampleZmpReference(schedule_, t, pattern_.zmp_reference, pattern_.support.data());
-  Eigen::VectorXd* jerk[2] = {&pattern_.jerk_x, &pattern_.jerk_y};
+  // Relative to the initial reference (see the file comment).
+  const Eigen::Vector2d origin = pattern_.zmp_reference.col(0);
+  reference_ = pattern_.zmp_reference.colwise() - origin;
+  controller_.previewSumsXY(reference_, sums_);
+  controller_.trackXY(reference_, sums_, Eigen::Matrix<double, 3, 2>::Zero(), states_[0],
+                      states_[1], zmp_, jerk_);
   for (int axis = 0; axis < 2; ++axis) {
-    // Relative to the initial reference (see the file comment).
-    const double origin = pattern_.zmp_reference(axis, 0);
-    reference_[axis] = pattern_.zmp_reference.row(axis).transpose().array() - origin;
-    controller_.previewSums(reference_[axis], sums_[axis]);
-    controller_.track(reference_[axis], sums_[axis], Eigen::Vector3d::Zero(), states_[axis],
-                      zmp_[axis], *jerk[axis]);
-    pattern_.com_position.row(axis) = states_[axis].row(0).array() + origin;
+    pattern_.com_position.row(axis) = states_[axis].row(0).array() + origin(axis);
     pattern_.com_velocity.row(axis) = states_[axis].row(1);
     pattern_.com_acceleration.row(axis) = states_[axis].row(2);
-    pattern_.zmp.row(axis) = zmp_[axis].transpose().array() + origin;
   }
+  pattern_.zmp = zmp_.colwise() + origin;
+  pattern_.jerk_x = jerk_.row(0).transpose();
+  pattern_.jerk_y = jerk_.row(1).transpose();
   pattern_.com_position.row(2).setConstant(plan_.com_height);
   pattern_.com_velocity.row(2).setZero();
   pattern_.com_acceleration.row(2).setZero();

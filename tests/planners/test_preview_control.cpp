@@ -212,6 +212,33 @@ TEST(PreviewControl, RecursionEqualsDirectSum) {
   }
 }
 
+// The two-axis evaluation equals the one-axis one on each axis.
+TEST(PreviewControl, TwoAxesAtOnceEqualOneAxisEach) {
+  const walk::CartTableModel model = referenceModel();
+  const walk::PreviewController controller(model, referenceWeights(320));
+  const StepPattern pattern = lateralSteps(model.samplePeriod());
+  const Eigen::Index n = pattern.reference.size();
+  Eigen::Matrix2Xd reference(2, n);
+  reference.row(0) = Eigen::VectorXd::LinSpaced(n, 0.0, 3.0).transpose();
+  reference.row(1) = pattern.reference.transpose();
+  Eigen::Matrix2Xd sums(2, n), zmp(2, n), jerk(2, n);
+  Eigen::Matrix3Xd states_x(3, n), states_y(3, n);
+  controller.previewSumsXY(reference, sums);
+  Eigen::Matrix<double, 3, 2> initial = Eigen::Matrix<double, 3, 2>::Zero();
+  initial(1, 0) = 0.01;
+  controller.trackXY(reference, sums, initial, states_x, states_y, zmp, jerk);
+  for (int axis = 0; axis < 2; ++axis) {
+    const Eigen::VectorXd ref = reference.row(axis).transpose();
+    Eigen::VectorXd s(n), p(n), u(n);
+    Eigen::Matrix3Xd states(3, n);
+    controller.previewSums(ref, s);
+    controller.track(ref, s, initial.col(axis), states, p, u);
+    EXPECT_LE((s - sums.row(axis).transpose()).cwiseAbs().maxCoeff(), 1e-9) << axis;
+    EXPECT_LE((p - zmp.row(axis).transpose()).cwiseAbs().maxCoeff(), 1e-12) << axis;
+    EXPECT_LE((states - (axis == 0 ? states_x : states_y)).cwiseAbs().maxCoeff(), 1e-12);
+  }
+}
+
 // previewSums() and track() allocate nothing.
 TEST(PreviewControl, EvaluationAllocatesNothing) {
   const walk::CartTableModel model = referenceModel();

@@ -91,6 +91,11 @@ class PreviewController {
   void previewSums(const Eigen::Ref<const Eigen::VectorXd>& reference,
                    Eigen::Ref<Eigen::VectorXd> sums) const;
 
+  /// previewSums() of both horizontal axes at once (rows x and y of a 2 x n reference): the
+  /// two independent recursions interleave, which hides their latency. No allocation.
+  void previewSumsXY(const Eigen::Ref<const Eigen::Matrix2Xd>& reference,
+                     Eigen::Ref<Eigen::Matrix2Xd> sums) const;
+
   /// The same sums evaluated directly, O(N) per sample (the reference for tests and benchmarks).
   void previewSumsDirect(const Eigen::Ref<const Eigen::VectorXd>& reference,
                          Eigen::Ref<Eigen::VectorXd> sums) const;
@@ -102,6 +107,14 @@ class PreviewController {
              const Eigen::Ref<const Eigen::VectorXd>& sums, const Eigen::Vector3d& initial,
              Eigen::Ref<Eigen::Matrix3Xd> states, Eigen::Ref<Eigen::VectorXd> zmp,
              Eigen::Ref<Eigen::VectorXd> jerk) const;
+
+  /// track() of both axes at once: reference and sums 2 x n, initial states (3 x 2, column 0
+  /// the x axis), states of x and y (3 x n each), ZMP and jerk (2 x n). No allocation.
+  void trackXY(const Eigen::Ref<const Eigen::Matrix2Xd>& reference,
+               const Eigen::Ref<const Eigen::Matrix2Xd>& sums,
+               const Eigen::Matrix<double, 3, 2>& initial, Eigen::Ref<Eigen::Matrix3Xd> states_x,
+               Eigen::Ref<Eigen::Matrix3Xd> states_y, Eigen::Ref<Eigen::Matrix2Xd> zmp,
+               Eigen::Ref<Eigen::Matrix2Xd> jerk) const;
 
  private:
   CartTableModel model_;

@@ -77,11 +77,13 @@ class WalkingPatternGenerator {
   FootTrajectories feet_;
   PreviewController controller_;
   WalkingPattern pattern_;
-  // Workspace (n each): relative references, preview sums, states and ZMP per axis.
-  Eigen::VectorXd reference_[2];
-  Eigen::VectorXd sums_[2];
+  // Workspace (n samples): relative references and preview sums (2 x n), states per axis
+  // (3 x n), ZMP and jerk (2 x n).
+  Eigen::Matrix2Xd reference_;
+  Eigen::Matrix2Xd sums_;
   Eigen::Matrix3Xd states_[2];
-  Eigen::VectorXd zmp_[2];
+  Eigen::Matrix2Xd zmp_;
+  Eigen::Matrix2Xd jerk_;
 };
 
 }  // namespace walk
