@@ -114,8 +114,8 @@ class GoldfarbIdnani {
   bool finite(double v) const { return std::abs(v) < s_.infinity; }
 
   bool factorize();
-  // d = J' (a n_id), z = J2 d2, r = R^-1 d1; returns |d2|^2 and sets dependent_.
-  double directions(int id, int a);
+  // d = J' (a n_id), and with steps z = J2 d2, r = R^-1 d1; returns |d2|^2, sets dependent_.
+  double directions(int id, int a, bool steps = true);
   void addToActiveSet(int id, int a, bool equality);
   void dropFromActiveSet(int k);
   // Solution of the equality-constrained problem on the active set; u from the same.
@@ -191,7 +191,7 @@ bool GoldfarbIdnani::factorize() {
   return true;
 }
 
-double GoldfarbIdnani::directions(int id, int a) {
+double GoldfarbIdnani::directions(int id, int a, bool steps) {
   auto J = w_.J.topLeftCorner(n_, n_);
   auto d = w_.d.head(n_);
   if (id < m_) {
@@ -210,8 +210,8 @@ double GoldfarbIdnani::directions(int id, int a) {
   }
   if (a < 0) d = -d;
   const int nf = n_ - q_;
-  w_.z.head(n_).noalias() = J.rightCols(nf) * d.tail(nf);
-  if (q_ > 0) {
+  if (steps) w_.z.head(n_).noalias() = J.rightCols(nf) * d.tail(nf);
+  if (steps && q_ > 0) {
     // r = R^-1 d1 by back substitution in axpy form down the columns of R.
     double* r = w_.r.data();
     for (int i = 0; i < q_; ++i) r[i] = w_.d[i];
@@ -411,23 +411,23 @@ QpStatus GoldfarbIdnani::run(QpResult& result, bool warm_start) {
     addToActiveSet(id, +1, true);
   }
 
-  // Warm start: the previous inequality active set taken as equalities, then constraints with a
-  // negative multiplier dropped until the point is dual feasible.
+  // Warm start: the previous inequality active set taken as equalities (added to the
+  // factorisation only; x and u then follow from the equality-constrained problem on the
+  // active set), then constraints with a negative multiplier dropped until dual feasible.
   if (warm_start && w_.prev_n == n_ && w_.prev_m == m_) {
+    int added = 0;
     for (int k = 0; k < w_.prev_q && q_ < n_; ++k) {
       const int id = w_.prev_id[k];
       const int a = w_.prev_sign[k];
       if (state[id] != qp_active::kInactive) continue;
       if (!finite(rhs(id, a))) continue;
-      const double d2 = directions(id, a);
+      directions(id, a, false);
       if (dependent_) continue;
-      const double t = (rhs(id, a) - rowValue(id, a)) / d2;
-      x.noalias() += t * z;
-      if (q_ > 0) w_.u.head(q_).noalias() -= t * w_.r.head(q_);
-      w_.u[q_] = t;
       addToActiveSet(id, a, false);
       ++iterations_;
+      ++added;
     }
+    if (added > 0) refineOnActiveSet();
     for (;;) {
       int worst = -1;
       double umin = 0.0;
