@@ -29,6 +29,7 @@ void load(const ConfigNode& node, CapturePointConfig& config) {
   node.required("sole_width", config.sole_width, positive);
   node.required("max_step_length", config.max_step_length, positive);
   node.required("step_time", config.step_time, positive);
+  node.required("min_step_width", config.min_step_width);
   node.required("max_steps", config.max_steps,
                 NumberCheck::between(0.0, static_cast<double>(CapturePoint::kMaxSteps)));
   node.required("reach_vertices", config.reach_vertices, NumberCheck::between(8.0, 64.0));
@@ -52,21 +53,40 @@ CapturePoint::CapturePoint(const CapturePointConfig& config)
     throw Error("CapturePointConfig.reach_vertices: expected a multiple of 4 in 8..64, got " +
                 std::to_string(config.reach_vertices));
   }
+  if (!std::isfinite(config.min_step_width) ||
+      std::abs(config.min_step_width) >= config.max_step_length) {
+    throw Error("CapturePointConfig.min_step_width: expected |value| < max_step_length = " +
+                std::to_string(config.max_step_length) + ", got " +
+                std::to_string(config.min_step_width));
+  }
   const Eigen::Vector2d half(0.5 * config.sole_length, 0.5 * config.sole_width);
   sole_ = CaptureRegion::rectangle(-half, half);
-  reach_ = CaptureRegion::regularPolygon(Eigen::Vector2d::Zero(), config.max_step_length,
-                                         config.reach_vertices);
+  const double l = config.max_step_length;
+  const double wmin = config.min_step_width;
+  const CaptureRegion disk =
+      CaptureRegion::regularPolygon(Eigen::Vector2d::Zero(), l, config.reach_vertices);
+  reach_[0] = disk;
+  // Right stance: the left foot lands to the left (y >= wmin); left stance: to the right.
+  reach_[1] = CaptureRegion::intersection(
+      disk, CaptureRegion::rectangle(Eigen::Vector2d(-2 * l, wmin), Eigen::Vector2d(2 * l, 2 * l)));
+  reach_[2] = CaptureRegion::intersection(
+      disk,
+      CaptureRegion::rectangle(Eigen::Vector2d(-2 * l, -2 * l), Eigen::Vector2d(2 * l, -wmin)));
   const double decay = std::exp(-lipm_.omega() * config.step_time);
-  regions_[0] = sole_;
   const CaptureRegion sole_part = sole_.scaled(1.0 - decay);
+  const int next[3] = {0, 2, 1};
+  for (int leg = 0; leg < 3; ++leg) regions_[leg][0] = sole_;
   for (int n = 0; n <= config.max_steps; ++n) {
-    targets_[n] = CaptureRegion::minkowskiSum(reach_, regions_[n]);
-    if (n < config.max_steps) {
-      regions_[n + 1] = CaptureRegion::minkowskiSum(targets_[n].scaled(decay), sole_part);
+    for (int leg = 0; leg < 3; ++leg) {
+      targets_[leg][n] = CaptureRegion::minkowskiSum(reach_[leg], regions_[next[leg]][n]);
+      if (targets_[leg][n].overflow() || regions_[leg][n].overflow()) {
+        throw Error("CapturePointConfig.reach_vertices: capture regions exceed " +
+                    std::to_string(CaptureRegion::kMaxVertices) + " vertices");
+      }
     }
-    if (targets_[n].overflow() || regions_[n].overflow()) {
-      throw Error("CapturePointConfig.reach_vertices: capture regions exceed " +
-                  std::to_string(CaptureRegion::kMaxVertices) + " vertices");
+    if (n == config.max_steps) break;
+    for (int leg = 0; leg < 3; ++leg) {
+      regions_[leg][n + 1] = CaptureRegion::minkowskiSum(targets_[leg][n].scaled(decay), sole_part);
     }
   }
 }
@@ -84,7 +104,7 @@ bool CapturePoint::isCapturable(const LipmState& state, const StanceFoot& stance
                                 double tol) const {
   if (n < 0) return false;
   if (n > config_.max_steps) n = config_.max_steps;
-  return regions_[n].contains(footOffset(state, stance), tol);
+  return capturable(n, stance.leg).contains(footOffset(state, stance), tol);
 }
 
 int CapturePoint::stepsToCapture(const LipmState& state, const StanceFoot& stance,
@@ -92,7 +112,7 @@ int CapturePoint::stepsToCapture(const LipmState& state, const StanceFoot& stanc
   const Eigen::Vector2d offset = footOffset(state, stance);
   if (!offset.allFinite()) return -1;
   for (int n = 0; n <= config_.max_steps; ++n) {
-    if (regions_[n].contains(offset, tol)) return n;
+    if (capturable(n, stance.leg).contains(offset, tol)) return n;
   }
   return -1;
 }
@@ -105,8 +125,10 @@ CaptureRegion CapturePoint::captureRegion(const LipmState& state, const StanceFo
   // ICPs at touch-down (foot frame): grow xi + (1 - grow) S, then the step s must leave
   // y - s in D_{n-1}, i.e. s in y + (-D_{n-1}), and be reachable.
   const CaptureRegion touchdown = sole_.scaled(1.0 - grow).translated(grow * offset);
-  const CaptureRegion steps = CaptureRegion::minkowskiSum(touchdown, regions_[n - 1].scaled(-1.0));
-  return CaptureRegion::intersection(steps, reach_).transformed(stance.yaw, stance.position);
+  const CaptureRegion steps = CaptureRegion::minkowskiSum(
+      touchdown, capturable(n - 1, nextStanceLeg(stance.leg)).scaled(-1.0));
+  return CaptureRegion::intersection(steps, reach(stance.leg))
+      .transformed(stance.yaw, stance.position);
 }
 
 }  // namespace walk

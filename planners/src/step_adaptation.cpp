@@ -35,7 +35,7 @@ StepAdaptationResult StepAdaptation::solve(const LipmState& state, const StanceF
   Eigen::Vector2d xi = capture_.footOffset(state, stance);
   int n = -1;
   for (int k = 0; k <= max_steps; ++k) {
-    if (capture_.capturable(k).contains(xi, kTol)) {
+    if (capture_.capturable(k, stance.leg).contains(xi, kTol)) {
       n = k;
       break;
     }
@@ -49,18 +49,21 @@ StepAdaptationResult StepAdaptation::solve(const LipmState& state, const StanceF
   const double dt = config.step_time;
   const double grow = std::exp(capture_.omega() * dt);
   Eigen::Vector2d foot = Eigen::Vector2d::Zero();  // stance foot, foot frame of the query
+  StanceLeg leg = stance.leg;
   for (int k = n; k >= 1; --k) {
+    const StanceLeg next = nextStanceLeg(leg);
     // ZMPs p in S whose touch-down ICP y = grow xi - (grow - 1) p lies in L + D_{k-1}.
     const CaptureRegion zmps =
-        CaptureRegion::intersection(capture_.sole(), capture_.touchdownTargets(k - 1)
+        CaptureRegion::intersection(capture_.sole(), capture_.touchdownTargets(k - 1, leg)
                                                          .scaled(-1.0 / (grow - 1.0))
                                                          .translated(grow / (grow - 1.0) * xi));
     const Eigen::Vector2d p = zmps.empty() ? capture_.sole().closestPoint(xi) : zmps.centroid();
     const Eigen::Vector2d y = grow * xi - (grow - 1.0) * p;
     // Steps s in L leaving y - s in D_{k-1}.
     const CaptureRegion steps = CaptureRegion::intersection(
-        capture_.reach(), capture_.capturable(k - 1).scaled(-1.0).translated(y));
-    const Eigen::Vector2d s = steps.empty() ? capture_.reach().closestPoint(y) : steps.centroid();
+        capture_.reach(leg), capture_.capturable(k - 1, next).scaled(-1.0).translated(y));
+    const Eigen::Vector2d s =
+        steps.empty() ? capture_.reach(leg).closestPoint(y) : steps.centroid();
 
     AdaptedStep& out = result.step[n - k];
     out.zmp = stance.position + rot * (foot + p);
@@ -70,12 +73,14 @@ StepAdaptationResult StepAdaptation::solve(const LipmState& state, const StanceF
     out.position = stance.position + rot * foot;
     out.yaw = stance.yaw;
     xi = y - s;
+    leg = next;
   }
   result.status = StepAdaptationStatus::Captured;
   result.steps = n;
   result.final_zmp = stance.position + rot * (foot + xi);
   result.final_stance.position = stance.position + rot * foot;
   result.final_stance.yaw = stance.yaw;
+  result.final_stance.leg = leg;
   return result;
 }
 

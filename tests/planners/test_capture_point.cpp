@@ -110,6 +110,52 @@ TEST(CapturePoint, OneStepCaptureRegionAgainstBruteForce) {
   }
 }
 
+// Legs: the landing foot may not cross under the stance foot. Along the foot axes the extents
+// follow the scalar recursion with the half-disk reach: forward h_L = l, towards the swing
+// side h_L = l, towards the stance side h_L = -min_step_width.
+TEST(CapturePoint, LegConstrainedRegionsFollowTheScalarRecursion) {
+  CapturePointConfig config;
+  config.max_steps = 3;
+  const CapturePoint cp(config);
+  const double decay = std::exp(-cp.omega() * config.step_time);
+  const double l = config.max_step_length, wmin = config.min_step_width;
+  const double rx = config.sole_length / 2, ry = config.sole_width / 2;
+  // Forward (x): the half disk reaches h = sqrt(l^2 - wmin^2) (less the polygon's inner
+  // approximation), and the extents follow the scalar recursion with it.
+  const double hx = cp.reach(walk::StanceLeg::Right).support({1, 0});
+  EXPECT_LE(hx, std::sqrt(l * l - wmin * wmin) + 1e-12);
+  EXPECT_GE(hx, std::sqrt(l * l - wmin * wmin) * std::cos(M_PI / config.reach_vertices));
+  double ahead = rx;
+  for (int n = 0; n <= 3; ++n) {
+    EXPECT_NEAR(cp.capturable(n, walk::StanceLeg::Right).support({1, 0}), ahead, 1e-12) << n;
+    EXPECT_NEAR(cp.capturable(n, walk::StanceLeg::Left).support({1, 0}), ahead, 1e-12) << n;
+    ahead = decay * (hx + ahead) + (1 - decay) * rx;
+  }
+  // Lateral: right stance, the next step goes left (+y) then right (-y) alternately.
+  double left = ry, right = ry;      // extents of D_n(Right) along +y and -y: a_n, b_n
+  double left_l = ry, right_l = ry;  // the same for D_n(Left)
+  for (int n = 0; n <= 3; ++n) {
+    EXPECT_NEAR(cp.capturable(n, walk::StanceLeg::Right).support({0, 1}), left, 1e-12) << n;
+    EXPECT_NEAR(cp.capturable(n, walk::StanceLeg::Right).support({0, -1}), right, 1e-12) << n;
+    EXPECT_NEAR(cp.capturable(n, walk::StanceLeg::Left).support({0, 1}), right_l, 1e-12) << n;
+    EXPECT_NEAR(cp.capturable(n, walk::StanceLeg::Left).support({0, -1}), left_l, 1e-12) << n;
+    const double next_left = decay * (l + right_l) + (1 - decay) * ry;
+    const double next_right = decay * (-wmin + left_l) + (1 - decay) * ry;
+    const double next_left_l = decay * (l + right) + (1 - decay) * ry;
+    const double next_right_l = decay * (-wmin + left) + (1 - decay) * ry;
+    left = next_left, right = next_right, left_l = next_left_l, right_l = next_right_l;
+  }
+  // A push towards the stance side needs more steps than without the leg constraint.
+  walk::LipmState s;
+  s.velocity = {0.0, -0.12 * cp.omega()};  // ICP 0.12 m to the right of the right foot
+  walk::StanceFoot any{{0.0, 0.0}, 0.0, walk::StanceLeg::Any};
+  walk::StanceFoot right_stance{{0.0, 0.0}, 0.0, walk::StanceLeg::Right};
+  const int free_steps = cp.stepsToCapture(s, any);
+  const int leg_steps = cp.stepsToCapture(s, right_stance);
+  EXPECT_EQ(free_steps, 1);
+  EXPECT_TRUE(leg_steps == -1 || leg_steps > free_steps) << leg_steps;
+}
+
 TEST(CapturePoint, InvalidConfigThrowsNamingTheField) {
   CapturePointConfig config;
   config.step_time = 0.0;
@@ -135,6 +181,7 @@ sole_length: 0.2
 sole_width: 0.1
 max_step_length: 0.45
 step_time: 0.35
+min_step_width: 0.12
 max_steps: 2
 reach_vertices: 16
 )";
@@ -146,6 +193,7 @@ TEST(CapturePointConfig, StrictYamlLoading) {
   EXPECT_EQ(config.max_step_length, 0.45);
   EXPECT_EQ(config.max_steps, 2);
   EXPECT_EQ(config.reach_vertices, 16);
+  EXPECT_EQ(config.min_step_width, 0.12);
   auto expectError = [](const std::string& text, const std::string& needle) {
     CapturePointConfig c;
     try {
@@ -158,7 +206,8 @@ TEST(CapturePointConfig, StrictYamlLoading) {
   };
   const std::string text = kConfigYaml;
   expectError(text + "step_tme: 0.3\n", "step_tme");  // unknown key
-  expectError(text.substr(0, text.find("step_time")) + "max_steps: 2\nreach_vertices: 16\n",
+  expectError(text.substr(0, text.find("step_time")) +
+                  "min_step_width: 0.1\nmax_steps: 2\nreach_vertices: 16\n",
               "step_time");  // missing key
   std::string bad = text;
   bad.replace(bad.find("0.45"), 4, "-0.4");

@@ -78,29 +78,42 @@ int captureInSimulation(const StepAdaptation& adaptation, LipmState s, StanceFoo
     EXPECT_NEAR(step.touchdown_time, cp.config().step_time, 1e-15);
     s = simulate(cp.lipm(), s, step.zmp, step.touchdown_time);
     EXPECT_LT((cp.instantaneous(s) - step.capture_point).norm(), 1e-6);
-    stance = {step.position, step.yaw};
+    if (stance.leg != walk::StanceLeg::Any) {
+      // The swing foot lands on its own side of the stance foot (stance-foot frame).
+      const Eigen::Vector2d local =
+          Eigen::Rotation2Dd(-stance.yaw) * (step.position - stance.position);
+      const double side = stance.leg == walk::StanceLeg::Right ? 1.0 : -1.0;
+      EXPECT_GE(side * local.y(), cp.config().min_step_width - 1e-9);
+    }
+    stance = {step.position, step.yaw, walk::nextStanceLeg(stance.leg)};
     ++taken;
     if (taken > max_steps) return -1;
   }
 }
 
-TEST(StepAdaptation, InsideTheNStepRegionIsCapturedInAtMostNSteps) {
+class StepAdaptationLegs : public ::testing::TestWithParam<walk::StanceLeg> {};
+
+TEST_P(StepAdaptationLegs, InsideTheNStepRegionIsCapturedInAtMostNSteps) {
   const StepAdaptation adaptation;
   const CapturePoint& cp = adaptation.capturePoint();
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const StanceFoot stance{{0.4, -0.1}, 0.2};
+  const StanceFoot stance{{0.4, -0.1}, 0.2, GetParam()};
   const Eigen::Matrix2d rot = Eigen::Rotation2Dd(stance.yaw).toRotationMatrix();
   int tested[3] = {0, 0, 0};
   for (int n = 0; n <= 2; ++n) {
     // Random ICP offsets in D_n but outside D_{n-1} (2 mm margins), a CoM near the foot, and
     // the velocity that gives that ICP.
-    const walk::CaptureRegion& region = cp.capturable(n);
+    const walk::CaptureRegion& region = cp.capturable(n, stance.leg);
     const double ex = region.support({1, 0}), ey = region.support({0, 1});
     for (int trial = 0; trial < 2000 && tested[n] < 25; ++trial) {
       const Eigen::Vector2d offset(ex * unit(rng), ey * unit(rng));
       if (region.signedDistance(offset) > -2e-3) continue;
-      if (n > 0 && cp.capturable(n - 1).signedDistance(offset) < 2e-3) continue;
+      bool fewer = false;  // capturable with fewer steps: not what this sample is for
+      for (int m = 0; m < n; ++m) {
+        fewer = fewer || cp.capturable(m, stance.leg).signedDistance(offset) < 2e-3;
+      }
+      if (fewer) continue;
       LipmState s;
       s.position = stance.position + Eigen::Vector2d(0.05 * unit(rng), 0.05 * unit(rng));
       s.velocity = cp.omega() * (stance.position + rot * offset - s.position);
@@ -113,6 +126,10 @@ TEST(StepAdaptation, InsideTheNStepRegionIsCapturedInAtMostNSteps) {
   }
   for (int n = 0; n <= 2; ++n) EXPECT_GE(tested[n], 10) << n;
 }
+
+INSTANTIATE_TEST_SUITE_P(Legs, StepAdaptationLegs,
+                         ::testing::Values(walk::StanceLeg::Any, walk::StanceLeg::Right,
+                                           walk::StanceLeg::Left));
 
 TEST(StepAdaptation, OutsideTheNStepRegionIsNotCapturable) {
   const StepAdaptation adaptation;

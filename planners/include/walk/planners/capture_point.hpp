@@ -29,6 +29,14 @@
 ///
 /// The N-step capture region of a state (Koolen's set of next-step locations) is, in the foot
 /// frame,  C_N = L  intersected with  (e^{w dt} xi + (1 - e^{w dt}) S) + (-D_{N-1}).
+///
+/// Legs: with StanceLeg::Any every foot may land anywhere in the disk (the classical analysis).
+/// With StanceLeg::Right (Left) the swing foot is the left (right) one and must land at least
+/// min_step_width to the left (right) of the stance foot, in the stance-foot frame, so feet
+/// never cross: L_Right = disk n {y >= min_step_width}, L_Left = disk n {y <= -min_step_width},
+/// and the stance alternates, D_N(leg) = e^{-w dt} (L_leg + D_{N-1}(other leg)) +
+/// (1 - e^{-w dt}) S. L_leg does not contain 0, so D_N(leg) is the set capturable with exactly
+/// N steps; "in at most N steps" is the union over n <= N (stepsToCapture checks each n).
 
 #include <Eigen/Core>
 
@@ -53,6 +61,9 @@ struct CapturePointConfig {
   double step_time = 0.3;
   /// Largest N for which D_N is precomputed, 0..kMaxSteps.
   int max_steps = 3;
+  /// Least lateral distance of the landing foot from the stance foot, towards the swing foot's
+  /// side, in the stance-foot frame [m], |.| < max_step_length (used for StanceLeg Right/Left).
+  double min_step_width = 0.1;
   /// Vertices of the polygon that approximates the reachable disk from inside, 8..64, a
   /// multiple of 4 (so the extents along the foot axes are exact).
   int reach_vertices = 32;
@@ -64,10 +75,20 @@ class ConfigNode;
 /// the same name; unknown keys, non-finite or out-of-range numbers are errors naming the key.
 void load(const ConfigNode& node, CapturePointConfig& config);
 
+/// Which leg is in stance (Any: no leg-crossing constraint, see the file comment).
+enum class StanceLeg { Any = 0, Right = 1, Left = 2 };
+
+/// The stance leg after a step: Right <-> Left, Any stays Any.
+inline StanceLeg nextStanceLeg(StanceLeg leg) {
+  return leg == StanceLeg::Any ? leg
+                               : (leg == StanceLeg::Right ? StanceLeg::Left : StanceLeg::Right);
+}
+
 /// Pose of the stance foot on the ground.
 struct StanceFoot {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< sole centre (x, y) world [m]
   double yaw = 0.0;                                    ///< heading about world z [rad]
+  StanceLeg leg = StanceLeg::Any;                      ///< which leg stands on it
 };
 
 /// Immutable capturability analysis (regions D_0..D_max precomputed at construction).
@@ -90,21 +111,27 @@ class CapturePoint {
 
   /// The sole S (foot frame, centred on the foot position).
   const CaptureRegion& sole() const { return sole_; }
-  /// The reachable step displacements L (foot frame).
-  const CaptureRegion& reach() const { return reach_; }
-  /// D_n (foot frame, ICP offsets from the stance foot), 0 <= n <= config().max_steps.
-  const CaptureRegion& capturable(int n) const { return regions_[n]; }
-  /// L + D_n: the ICP offsets at touch-down from which one step leaves D_n.
-  const CaptureRegion& touchdownTargets(int n) const { return targets_[n]; }
+  /// The reachable step displacements L_leg (foot frame).
+  const CaptureRegion& reach(StanceLeg leg = StanceLeg::Any) const {
+    return reach_[static_cast<int>(leg)];
+  }
+  /// D_n(leg) (foot frame, ICP offsets from the stance foot), 0 <= n <= config().max_steps.
+  const CaptureRegion& capturable(int n, StanceLeg leg = StanceLeg::Any) const {
+    return regions_[static_cast<int>(leg)][n];
+  }
+  /// L_leg + D_n(next leg): the ICP offsets at touch-down from which one step leaves D_n.
+  const CaptureRegion& touchdownTargets(int n, StanceLeg leg = StanceLeg::Any) const {
+    return targets_[static_cast<int>(leg)][n];
+  }
   /// Koolen's ICP distance bound along the unit foot-frame direction u: the support function
   /// of D_n, h_n(u) = e^{-w dt} (h_L(u) + h_{n-1}(u)) + (1 - e^{-w dt}) h_S(u).
   double capturableExtent(int n, const Eigen::Vector2d& direction) const {
-    return regions_[n].support(direction);
+    return regions_[0][n].support(direction);
   }
 
   /// ICP offset of a state from the stance foot, in the foot frame [m].
   Eigen::Vector2d footOffset(const LipmState& state, const StanceFoot& stance) const;
-  /// True if the state is n-step capturable (ICP offset in D_n to tol [m]).
+  /// True if the state is n-step capturable (ICP offset in D_n(stance.leg) to tol [m]).
   bool isCapturable(const LipmState& state, const StanceFoot& stance, int n,
                     double tol = 1e-12) const;
   /// The smallest n <= max_steps for which the state is n-step capturable, or -1.
@@ -117,9 +144,9 @@ class CapturePoint {
   CapturePointConfig config_;
   Lipm lipm_;
   CaptureRegion sole_;
-  CaptureRegion reach_;
-  CaptureRegion regions_[kMaxSteps + 1];
-  CaptureRegion targets_[kMaxSteps + 1];
+  CaptureRegion reach_[3];                   ///< per StanceLeg
+  CaptureRegion regions_[3][kMaxSteps + 1];  ///< D_n per StanceLeg
+  CaptureRegion targets_[3][kMaxSteps + 1];  ///< L_leg + D_n(next leg)
 };
 
 }  // namespace walk
