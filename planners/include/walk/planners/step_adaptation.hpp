@@ -13,6 +13,9 @@
 ///     the ZMP is held for dt = step_time, the foot lands at s (same heading), xi <- y - s;
 ///   finally the ZMP is held at the ICP (inside the sole since D_0 = S): the CoM comes to rest
 ///   over it, x(t) - xi = (x(0) - xi) e^{-w t}.
+/// With a stance leg (StanceFoot::leg Right or Left) the regions alternate between the legs and
+/// each landing foot stays on its own side (capture_point.hpp); the result's final_stance
+/// carries the leg after the last step.
 /// Times are measured from the query; positions are world x-y [m].
 
 #include <Eigen/Core>
