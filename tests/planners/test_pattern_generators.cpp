@@ -76,6 +76,7 @@ FootstepPlan planByName(const std::string& name) {
     }
     return plan;
   }
+  if (name == "one_step") return walk::straightFootstepPlan(1, 0.15, 0.2);
   if (name == "fast") {  // short phases and long steps
     FootstepPlan plan = walk::straightFootstepPlan(8, 0.3, 0.2);
     plan.timing.single_support = 0.5;
@@ -211,17 +212,18 @@ TEST_P(PatternGenerators, ContinuousZmpAndConsistentCom) {
   EXPECT_LT(max_foot_step, 2.0 * d_foot * T / plan_.timing.single_support);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllGenerators, PatternGenerators, ::testing::ValuesIn([] {
-                           std::vector<Case> cases;
-                           for (const auto& g : walk::patternGeneratorNames()) {
-                             for (const char* plan : {"default", "turning", "fast", "moved"})
-                               cases.push_back({g, plan});
-                           }
-                           return cases;
-                         }()),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           return info.param.generator + "_" + info.param.plan_name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    AllGenerators, PatternGenerators, ::testing::ValuesIn([] {
+      std::vector<Case> cases;
+      for (const auto& g : walk::patternGeneratorNames()) {
+        for (const char* plan : {"default", "turning", "fast", "one_step", "moved"})
+          cases.push_back({g, plan});
+      }
+      return cases;
+    }()),
+    [](const ::testing::TestParamInfo<Case>& info) {
+      return info.param.generator + "_" + info.param.plan_name;
+    });
 
 // The generators agree: on the default plan their CoM trajectories differ by a few cm at most.
 TEST(PatternGeneratorComparison, CoMTrajectoriesAgreeOnTheDefaultPlan) {
