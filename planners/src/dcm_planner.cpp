@@ -142,10 +142,16 @@ void DcmPlanner::sampleCom() {
     dcm_.col(k) = dcmAt(t, &rate, &hint);
     dcm_rate_.col(k) = rate;
   }
-  // Forward integration of xd = -w (x - xi), exact for xi linear within a sample.
+  // Forward integration of xd = -w (x - xi), exact for xi linear within a sample
+  // (DcmModel::comStep with its coefficients computed once).
+  const double decay = std::exp(-w * T);
+  const double one_minus = -std::expm1(-w * T);
+  const double ramp = 1.0 - one_minus / (w * T);
   Eigen::Vector2d x = segments_.front().dcm_start;
   for (Eigen::Index k = 0; k < n; ++k) {
-    if (k > 0) x = model_.comStep(x, dcm_.col(k - 1), dcm_.col(k), T);
+    if (k > 0) {
+      x = decay * x + one_minus * dcm_.col(k - 1) + ramp * (dcm_.col(k) - dcm_.col(k - 1));
+    }
     const Eigen::Vector2d xd = w * (dcm_.col(k) - x);
     const Eigen::Vector2d xdd = w * (dcm_rate_.col(k) - xd);
     pattern_.com_position.col(k) << x, plan_.com_height;
