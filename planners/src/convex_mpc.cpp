@@ -99,6 +99,17 @@ struct ConvexMpc::Workspace {
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   Eigen::MatrixXd Hfac;             // (nmax x nmax) copy of H factorised in place (dense path)
   bool woodbury = false;
+  int mode = 0;                     // 0 dense Cholesky, 1 Woodbury, 2 Riccati
+  // Riccati factorisation of the condensed Hessian through the 12-state dynamics.
+  using Mat12X = Eigen::Matrix<double, 12, Eigen::Dynamic, 0, 12, 12>;
+  using MatX12 = Eigen::Matrix<double, Eigen::Dynamic, 12, 0, 12, 12>;
+  using MatXX = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 12, 12>;
+  using VecX = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1>;
+  std::vector<Mat12X> Bk, PBk;      // (N) B_k (12 x 3c), P_{k+1} B_k
+  std::vector<MatX12> Kk;           // (N) feedback F^-1 B'P A
+  std::vector<Eigen::LLT<MatXX>> Fk;  // (N) Cholesky of R I + B'P B
+  std::vector<VecX> kff;            // (N) feedforward of one application
+  Eigen::Matrix<double, 12, Eigen::Dynamic> xs;  // (12 x N+1) rollout buffer
   Eigen::VectorXd x, hn, zdir, tmp, t6a, t6b;  // (nmax), (6N)
   Eigen::MatrixXd HN;               // (nmax x nmax) H^-1 n_i of the active constraints
   Eigen::MatrixXd gram, lg;         // (nmax x nmax) N'H^-1 N and its Cholesky factor
@@ -213,6 +224,12 @@ ConvexMpc::ConvexMpc(const ConvexMpcConfig& config)
     w.c.setZero(w.nmax);
     w.r.setZero(w.nmax);
     w.active.assign(w.nmax, 0);
+    w.Bk.assign(N, Workspace::Mat12X::Zero(12, 12));
+    w.PBk.assign(N, Workspace::Mat12X::Zero(12, 12));
+    w.Kk.assign(N, Workspace::MatX12::Zero(12, 12));
+    w.Fk.assign(N, Eigen::LLT<Workspace::MatXX>(12));
+    w.kff.assign(N, Workspace::VecX::Zero(12));
+    w.xs.setZero(12, N + 1);
     w.is_active.assign(6 * 4 * N, 0);
   }
   qp_ = makeQpSolver(config_.qp_backend, w.nmax, w.mmax, config_.qp);
@@ -475,6 +492,130 @@ void applyHinv(ConvexMpc::Workspace& w, double force_weight, const Eigen::Ref<co
   }
 }
 
+
+/// A_k' M for the 12-state A_k = I + dt [Theta <- R_z' omega; p <- v] (in place on M's rows).
+template <class Mat>
+void leftMultiplyAT(const Eigen::Matrix3d& Rz, double dt, Mat& M) {
+  M.template middleRows<3>(6) += dt * (Rz * M.template middleRows<3>(0));
+  M.template middleRows<3>(9) += dt * M.template middleRows<3>(3);
+}
+/// M A_k (in place on M's columns).
+template <class Mat>
+void rightMultiplyA(const Eigen::Matrix3d& Rz, double dt, Mat& M) {
+  M.template middleCols<3>(6) += dt * (M.template middleCols<3>(0) * Rz.transpose());
+  M.template middleCols<3>(9) += dt * M.template middleCols<3>(3);
+}
+
+/// Riccati factorisation of H = 2 (B'QB + R I) through the dynamics x_{k+1} = A_k x_k + B_k u_k
+/// (12 states, x_0 = 0): P_N = Q, F_k = R I + B_k' P_{k+1} B_k, K_k = F_k^-1 B_k' P_{k+1} A_k,
+/// P_k = Q + A_k' P_{k+1} (A_k - B_k K_k).
+void riccatiFactor(ConvexMpc::Workspace& w, const Eigen::Matrix<double, 12, 1>& q, double R,
+                   double dt, double mass) {
+  using Mat12 = Eigen::Matrix<double, 12, 12>;
+  const int N = w.N;
+  Mat12 P = q.asDiagonal();
+  for (int k = N - 1; k >= 0; --k) {
+    const int c = w.count[k];
+    const Eigen::Matrix3d& Rz = w.Rz[k];
+    Mat12 PA = P;
+    rightMultiplyA(Rz, dt, PA);
+    if (c > 0) {
+      auto& B = w.Bk[k];
+      B.setZero(12, 3 * c);
+      for (int a = 0; a < c; ++a) {
+        const Eigen::Matrix3d W = w.Iinv[k] * w.K[4 * k + a];
+        B.block<3, 3>(0, 3 * a) = (0.5 * dt * dt) * (Rz.transpose() * W);
+        B.block<3, 3>(3, 3 * a) = Eigen::Matrix3d::Identity() * (0.5 * dt * dt / mass);
+        B.block<3, 3>(6, 3 * a) = dt * W;
+        B.block<3, 3>(9, 3 * a) = Eigen::Matrix3d::Identity() * (dt / mass);
+      }
+      auto& PB = w.PBk[k];
+      PB.noalias() = P * B;
+      ConvexMpc::Workspace::MatXX F(3 * c, 3 * c);
+      F.noalias() = B.transpose() * PB;
+      F.diagonal().array() += R;
+      w.Fk[k].compute(F);
+      ConvexMpc::Workspace::MatX12 BtPA(3 * c, 12);
+      BtPA.noalias() = PB.transpose();
+      rightMultiplyA(Rz, dt, BtPA);
+      w.Kk[k] = w.Fk[k].solve(BtPA);
+      if (k > 0) {
+        Mat12 next = PA;
+        next.noalias() -= PB * w.Kk[k];
+        leftMultiplyAT(Rz, dt, next);
+        P = next;
+      }
+    } else if (k > 0) {
+      leftMultiplyAT(Rz, dt, PA);
+      P = PA;
+    }
+    if (k > 0) {
+      P.diagonal() += q;
+      P = 0.5 * (P + P.transpose()).eval();
+    }
+  }
+}
+
+/// out = H^-1 y = argmin sum x_k'Q x_k + R |u|^2 - y'U (x_0 = 0) from the Riccati factors.
+void riccatiApply(ConvexMpc::Workspace& w, double dt, const Eigen::Ref<const Eigen::VectorXd>& y,
+                  Eigen::Ref<Eigen::VectorXd> out) {
+  const int N = w.N;
+  Eigen::Matrix<double, 12, 1> s = Eigen::Matrix<double, 12, 1>::Zero();
+  for (int k = N - 1; k >= 0; --k) {
+    const int c = w.count[k];
+    if (c > 0) {
+      const int v = 3 * w.first[k];
+      auto& kf = w.kff[k];
+      kf.noalias() = w.Bk[k].transpose() * s;
+      kf += 0.5 * y.segment(v, 3 * c);
+      w.Fk[k].solveInPlace(kf);
+      s.noalias() -= w.PBk[k] * kf;
+    }
+    leftMultiplyAT(w.Rz[k], dt, s);
+  }
+  Eigen::Matrix<double, 12, 1> x = Eigen::Matrix<double, 12, 1>::Zero();
+  for (int k = 0; k < N; ++k) {
+    const int c = w.count[k];
+    Eigen::Matrix<double, 12, 1> xn = x;
+    xn.segment<3>(0) += dt * (w.Rz[k].transpose() * x.segment<3>(6));
+    xn.segment<3>(3) += dt * x.segment<3>(9);
+    if (c > 0) {
+      const int v = 3 * w.first[k];
+      auto u = out.segment(v, 3 * c);
+      u = w.kff[k];
+      u.noalias() -= w.Kk[k] * x;
+      xn.noalias() += w.Bk[k] * u;
+    }
+    x = xn;
+  }
+}
+
+/// Hx = 2 (R x + B'Q B x) by one rollout and one adjoint pass (Riccati mode).
+void riccatiHessianTimes(ConvexMpc::Workspace& w, const Eigen::Matrix<double, 12, 1>& q, double R,
+                         double dt, const Eigen::Ref<const Eigen::VectorXd>& x,
+                         Eigen::Ref<Eigen::VectorXd> Hx) {
+  const int N = w.N;
+  auto& xs = w.xs;  // (12 x N+1) states of the homogeneous rollout
+  xs.col(0).setZero();
+  for (int k = 0; k < N; ++k) {
+    xs.col(k + 1) = xs.col(k);
+    xs.col(k + 1).segment<3>(0) += dt * (w.Rz[k].transpose() * xs.col(k).segment<3>(6));
+    xs.col(k + 1).segment<3>(3) += dt * xs.col(k).segment<3>(9);
+    if (w.count[k] > 0) xs.col(k + 1).noalias() += w.Bk[k] * x.segment(3 * w.first[k], 3 * w.count[k]);
+  }
+  Eigen::Matrix<double, 12, 1> lam = Eigen::Matrix<double, 12, 1>::Zero();
+  for (int k = N - 1; k >= 0; --k) {
+    // lam = sum_{i>k} Phi(i, k+1)' Q x_i
+    lam += q.cwiseProduct(xs.col(k + 1));
+    if (w.count[k] > 0) {
+      const int v = 3 * w.first[k], c = 3 * w.count[k];
+      Hx.segment(v, c).noalias() = w.Bk[k].transpose() * lam;
+      Hx.segment(v, c) = 2.0 * (Hx.segment(v, c) + R * x.segment(v, c));
+    }
+    leftMultiplyAT(w.Rz[k], dt, lam);
+  }
+}
+
 }  // namespace
 
 QpStatus ConvexMpc::solveStructured(ConvexMpcSolution& solution) {
@@ -487,10 +628,25 @@ QpStatus ConvexMpc::solveStructured(ConvexMpcSolution& solution) {
   // the Woodbury form H^-1 = (I - G'(R I + M P)^-1 M G) / (2R) (P = G G') otherwise.
   int steps = 0;
   for (int j = 0; j < N; ++j) steps += w.count[j] > 0;
-  // Dense Cholesky costs n^3/3, the Woodbury LU (2/3)(6N)^3 plus forming M P.
-  w.woodbury = 4 * n > 30 * steps;
+  // Estimated flops: dense Cholesky n^3/3 (+ assembly), Woodbury LU (2/3)(6s)^3 plus M P,
+  // Riccati about 10^4 + 1.7 10^3 c per step (c feet).
+  const double fd = n * double(n) * n / 3.0 + 30.0 * n * n;
+  const double s6 = 6.0 * steps;
+  const double fw = (2.0 / 3.0) * s6 * s6 * s6 + 8.0 * s6 * s6;
+  const double fr = 1.0e4 * N + 1.7e3 * feet;
+  switch (config_.factorization) {
+    case MpcFactorization::DenseCholesky: w.mode = 0; break;
+    case MpcFactorization::Woodbury: w.mode = 1; break;
+    case MpcFactorization::Riccati: w.mode = 2; break;
+    default: w.mode = (fr < fd && fr < fw) ? 2 : (fw < fd ? 1 : 0);
+  }
+  w.woodbury = w.mode == 1;
   std::optional<Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>>> llt;
-  if (!w.woodbury) {
+  if (w.mode == 2) {
+    riccatiFactor(w, config_.state_weights, R, config_.dt, model_.mass());
+    for (int k = 0; k < N; ++k)
+      if (w.count[k] > 0 && w.Fk[k].info() != Eigen::Success) return QpStatus::NotConvex;
+  } else if (w.mode == 0) {
     if (!w.h_ready) assembleHessian(w, R);
     w.Hfac.topLeftCorner(n, n) = w.H.topLeftCorner(n, n);
     Eigen::Ref<Eigen::MatrixXd> hf(w.Hfac.topLeftCorner(n, n));
@@ -527,7 +683,9 @@ QpStatus ConvexMpc::solveStructured(ConvexMpcSolution& solution) {
     w.lu.compute(w.X);
   }
   auto hinv = [&](const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> out) {
-    if (llt) {
+    if (w.mode == 2) {
+      riccatiApply(w, config_.dt, y, out);
+    } else if (llt) {
       out = y;
       llt->solveInPlace(out);
     } else {
@@ -667,7 +825,9 @@ QpStatus ConvexMpc::solveStructured(ConvexMpcSolution& solution) {
 
   // ---- Statistics: objective and stationarity residual with H x = 2 R x + 2 G' M G x.
   auto Hx = w.tmp.head(n);
-  if (w.woodbury) {
+  if (w.mode == 2) {
+    riccatiHessianTimes(w, config_.state_weights, R, config_.dt, x, Hx);
+  } else if (w.woodbury) {
     auto& t = w.t6a;
     t.setZero();
     for (int j = 0; j < N; ++j)

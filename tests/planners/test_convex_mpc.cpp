@@ -247,9 +247,12 @@ TEST(ConvexMpc, StructuredSolverMatchesTheGenericActiveSetSolver) {
                      {MpcCase::TrotPush, "trot", 6},   {MpcCase::TrotPush, "walk", 1},
                      {MpcCase::TrotPush, "pronk", 3},  {MpcCase::TrotPush, "bound", 8},
                      {MpcCase::TrotPush, "gallop", 4}, {MpcCase::AllStance, "walk", 7}};
+  for (auto fac : {walk::MpcFactorization::DenseCholesky, walk::MpcFactorization::Woodbury,
+                   walk::MpcFactorization::Riccati, walk::MpcFactorization::Automatic})
   for (int horizon : {10, 30}) {
     for (const G& c : cases) {
       auto cfg = walk_test::standardConfig(horizon);
+      cfg.factorization = fac;
       ConvexMpc structured(cfg);
       cfg.structured_qp = false;
       ConvexMpc generic(cfg);
@@ -264,8 +267,8 @@ TEST(ConvexMpc, StructuredSolverMatchesTheGenericActiveSetSolver) {
       ASSERT_EQ(generic.solve(pb, b), walk::QpStatus::Optimal) << c.gait;
       const double scale = std::max(1.0, b.forces.lpNorm<Eigen::Infinity>());
       EXPECT_LT((a.forces - b.forces).lpNorm<Eigen::Infinity>(), 1e-7 * scale)
-          << c.gait << " horizon " << horizon;
-      EXPECT_NEAR(a.cost, b.cost, 1e-9 * std::abs(b.cost)) << c.gait;
+          << c.gait << " horizon " << horizon << " factorisation " << int(fac);
+      EXPECT_NEAR(a.cost, b.cost, 1e-9 * std::abs(b.cost)) << c.gait << int(fac);
       EXPECT_LT(a.kkt_residual, 1e-6) << c.gait;
       EXPECT_LT(a.primal_residual, 1e-8) << c.gait;
     }

@@ -21,10 +21,14 @@ TEST(ConvexMpcNoAllocation, CounterSeesAnAllocation) {
 }
 
 TEST(ConvexMpcNoAllocation, SolveAllocatesNothing) {
-  for (bool structured : {true, false}) {
+  for (int variant = 0; variant < 4; ++variant) {
+    const bool structured = variant < 3;
     for (int horizon : {10, 30}) {
       auto cfg = walk_test::standardConfig(horizon);
       cfg.structured_qp = structured;
+      cfg.factorization = variant == 0   ? walk::MpcFactorization::DenseCholesky
+                          : variant == 1 ? walk::MpcFactorization::Woodbury
+                                         : walk::MpcFactorization::Riccati;
       walk::ConvexMpc mpc(cfg);
       std::vector<walk::ConvexMpcProblem> problems;
       for (MpcCase c : {MpcCase::AllStance, MpcCase::Trot, MpcCase::TrotPush}) {
@@ -45,7 +49,7 @@ TEST(ConvexMpcNoAllocation, SolveAllocatesNothing) {
           EXPECT_EQ(mpc.solve(pb, sol), walk::QpStatus::Optimal);
         }
       }
-      EXPECT_EQ(counter.count(), 0) << "structured " << structured << " horizon " << horizon;
+      EXPECT_EQ(counter.count(), 0) << "variant " << variant << " horizon " << horizon;
     }
   }
 }

@@ -46,6 +46,14 @@
 
 namespace walk {
 
+/// How the structured QP solver factorises the condensed Hessian H = 2 (B'QB + R I).
+enum class MpcFactorization {
+  Automatic,      ///< the cheapest of the three by an operation count (default)
+  DenseCholesky,  ///< H = L L', n^3/3: best for few feet and short horizons
+  Woodbury,       ///< H = 2 (R I + G' M G) with the (6N x 6N) wrench-space M: (6N)^3 LU
+  Riccati,        ///< Riccati recursion through the 12-state dynamics: O(N), long horizons
+};
+
 /// Convex MPC configuration (defaults: MIT mini-cheetah-class robot, issue 6 standard problem).
 struct ConvexMpcConfig {
   /// Mass and inertia of the single rigid body.
@@ -72,6 +80,8 @@ struct ConvexMpcConfig {
   /// Solve the QP with the MPC's own structure-exploiting dual active-set method (see
   /// ConvexMpc::solveStructured); false: hand the dense QP to `qp_backend`.
   bool structured_qp = true;
+  /// Factorisation used by the structured solver.
+  MpcFactorization factorization = MpcFactorization::Automatic;
   /// QP backend used when structured_qp is false (active_set: walk's Goldfarb-Idnani solver;
   /// ipopt: reference).
   QpBackend qp_backend = QpBackend::ActiveSet;
@@ -173,12 +183,14 @@ class ConvexMpc {
 
  private:
   bool condense(const ConvexMpcProblem& problem, bool need_hessian);
-  /// Goldfarb-Idnani dual active set on the condensed QP with H^-1 in factored form: the dense
-  /// Cholesky of H when n <= 7.5 x (steps with contact), otherwise the Woodbury form
-  /// H^-1 = (I - G' (R I + M P)^-1 M G) / (2R) of H = 2 (R I + G' M G) with the (6N x 6N)
-  /// wrench-space Hessian M and P = G G' (block diagonal), so the factorisation is of size 6N
-  /// however many feet are in stance. Constraint normals touch one foot (<= 2 nonzeros), so
-  /// each active-set change costs one H^-1 application plus O(n q). Cold start every call.
+  /// Goldfarb-Idnani dual active set on the condensed QP with H^-1 in factored form, one of:
+  /// the dense Cholesky of H; the Woodbury form H^-1 = (I - G' (R I + M P)^-1 M G) / (2R) of
+  /// H = 2 (R I + G' M G) with the (6N x 6N) wrench-space Hessian M and P = G G' (block
+  /// diagonal), a factorisation of size 6N however many feet are in stance; or a Riccati
+  /// recursion through the 12-state dynamics (H^-1 y is the LQ problem with linear input cost
+  /// -y, x_0 = 0), O(N) per factorisation and per application. Constraint normals touch one
+  /// foot (<= 2 nonzeros), so each active-set change costs one H^-1 application plus O(n q).
+  /// Cold start every call.
   QpStatus solveStructured(ConvexMpcSolution& solution);
 
   ConvexMpcConfig config_;
