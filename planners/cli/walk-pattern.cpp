@@ -1,16 +1,20 @@
 // walk-pattern: walking pattern of a footstep plan by ZMP preview control.
 //
 //   walk-pattern [PLAN.yaml] [--out FILE] [--format csv|json] [--dump-plan]
-//                [--set key.path=value]...
+//                [--set key.path=value]... [--dynamic-filter]
 //
 // Without PLAN.yaml the built-in default plan is used (planners/plans/default.yaml holds the
 // same plan). Every plan parameter can be overridden with --set (e.g. --set
 // timing.single_support=0.7, --set steps[0].position=[0.25,-0.1]) or --key.path=value.
+// --dynamic-filter corrects the CoM for the multibody ZMP of the shipped biped
+// (models/robots/biped.urdf, whole-body IK) and adds its multibody ZMP (mb_zmp_x, mb_zmp_y)
+// to the CSV and its error statistics to the JSON summary.
 // Output: CSV of the sampled pattern or a JSON summary, to FILE ("-" for stdout); a one-line
 // summary goes to stdout (stderr when the output itself goes to stdout). Exit status 0 on
 // success, 1 on a plan or output error, 2 on a command-line error; one message on stderr.
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -18,6 +22,9 @@
 #include <vector>
 
 #include "walk/core/error.hpp"
+#include "walk/core/robot/robot_model.hpp"
+#include "walk/models/robots.hpp"
+#include "walk/planners/dynamic_filter.hpp"
 #include "walk/planners/footstep_plan.hpp"
 #include "walk/planners/walking_pattern.hpp"
 
@@ -25,7 +32,7 @@ namespace {
 
 const char* kUsage =
     "usage: walk-pattern [PLAN.yaml] [--out FILE] [--format csv|json] [--dump-plan]\n"
-    "                    [--set key.path=value]... [--help]\n"
+    "                    [--set key.path=value]... [--dynamic-filter] [--help]\n"
     "\n"
     "Generates the walking pattern (CoM, ZMP, feet, support phase) of a footstep plan by\n"
     "ZMP preview control of the cart-table model.\n"
@@ -37,6 +44,8 @@ const char* kUsage =
     "  --set key.path=value override a plan parameter (repeatable), e.g.\n"
     "                       --set timing.single_support=0.7 --set com_height=0.75\n"
     "                       --set steps[2].position=[0.6,-0.1]; also --key.path=value\n"
+    "  --dynamic-filter     correct the CoM for the multibody ZMP of the shipped biped\n"
+    "                       (whole-body IK); adds mb_zmp_x, mb_zmp_y to the CSV\n"
     "  --help               this text\n";
 
 struct UsageError {
@@ -48,6 +57,7 @@ struct Options {
   std::string out;
   std::string format = "csv";
   bool dump_plan = false;
+  bool dynamic_filter = false;
   std::vector<std::string> overrides;
 };
 
@@ -72,6 +82,8 @@ Options parse(int argc, char** argv, bool& help) {
       o.format = a.substr(9);
     } else if (a == "--dump-plan") {
       o.dump_plan = true;
+    } else if (a == "--dynamic-filter") {
+      o.dynamic_filter = true;
     } else if (a == "--set") {
       o.overrides.push_back(value(i, a));
     } else if (a.rfind("--set=", 0) == 0) {
@@ -104,12 +116,20 @@ void append(std::string& out, double v) {
   out.append(buf, r.ptr);
 }
 
-std::string csv(const walk::WalkingPattern& p) {
+/// Multibody ZMP statistics of the dynamic filter (before and after).
+struct FilterReport {
+  bool on = false;
+  Eigen::Matrix2Xd before, after;  ///< multibody ZMP (2 x n)
+  double peak_before = 0, peak_after = 0, rms_before = 0, rms_after = 0;
+};
+
+std::string csv(const walk::WalkingPattern& p, const FilterReport& filter) {
   std::string out;
-  out.reserve(static_cast<std::size_t>(p.size()) * 260 + 256);
+  out.reserve(static_cast<std::size_t>(p.size()) * 300 + 256);
   out +=
       "t,com_x,com_y,com_z,com_vx,com_vy,com_vz,com_ax,com_ay,com_az,zmp_ref_x,zmp_ref_y,"
-      "zmp_x,zmp_y,right_x,right_y,right_z,right_yaw,left_x,left_y,left_z,left_yaw,support\n";
+      "zmp_x,zmp_y,right_x,right_y,right_z,right_yaw,left_x,left_y,left_z,left_yaw,support";
+  out += filter.on ? ",mb_zmp_x,mb_zmp_y\n" : "\n";
   for (Eigen::Index k = 0; k < p.size(); ++k) {
     append(out, p.time(k));
     auto col = [&](const auto& m) {
@@ -127,6 +147,7 @@ std::string csv(const walk::WalkingPattern& p) {
     col(p.foot_pose[1]);
     out += ',';
     out += walk::supportName(p.support[static_cast<std::size_t>(k)]);
+    if (filter.on) col(filter.after);
     out += '\n';
   }
   return out;
@@ -149,8 +170,8 @@ std::string jsonString(const std::string& s) {
   return out + "\"";
 }
 
-std::string json(const walk::WalkingPatternGenerator& g, const std::string& source) {
-  const walk::WalkingPattern& p = g.pattern();
+std::string json(const walk::WalkingPatternGenerator& g, const walk::WalkingPattern& p,
+                 const FilterReport& filter, const std::string& source) {
   const walk::ZmpErrorStats e = walk::zmpErrorStats(p);
   const Eigen::Index last = p.size() - 1;
   std::string out = "{\n";
@@ -184,6 +205,18 @@ std::string json(const walk::WalkingPatternGenerator& g, const std::string& sour
   out += ", \"max_y\": ";
   append(out, e.max_y);
   out += "},\n";
+  if (filter.on) {
+    out += "  \"dynamic_filter\": {\"robot\": " + jsonString(walk::robots::bipedUrdfPath());
+    out += ", \"multibody_zmp_error_peak_before\": ";
+    append(out, filter.peak_before);
+    out += ", \"multibody_zmp_error_peak_after\": ";
+    append(out, filter.peak_after);
+    out += ", \"multibody_zmp_error_rms_before\": ";
+    append(out, filter.rms_before);
+    out += ", \"multibody_zmp_error_rms_after\": ";
+    append(out, filter.rms_after);
+    out += "},\n";
+  }
   out += "  \"com_final\": [";
   append(out, p.com_position(0, last));
   out += ", ";
@@ -237,20 +270,50 @@ int main(int argc, char** argv) {
     }
     walk::WalkingPatternGenerator generator(plan);
     generator.generate();
+    walk::WalkingPattern pattern = generator.pattern();
+    FilterReport filter;
+    std::string filter_text;
+    if (options.dynamic_filter) {
+      const walk::RobotModel robot =
+          walk::RobotModel::fromUrdfFile(walk::robots::bipedUrdfPath());
+      walk::DynamicFilter dynamic(robot, walk::robots::bipedNominalStance(),
+                                  plan.sample_period);
+      const walk::MultibodyZmpStatus status =
+          dynamic.filter(generator, pattern, filter.before, filter.after);
+      if (!status.ok) {
+        throw walk::Error("--dynamic-filter: whole-body IK of " + walk::robots::bipedUrdfPath() +
+                          " failed at t = " +
+                          std::to_string(status.failed_sample * plan.sample_period) +
+                          " s (feet or CoM out of the robot's reach)");
+      }
+      filter.on = true;
+      auto rms = [&](const Eigen::Matrix2Xd& z) {
+        return std::sqrt((z - pattern.zmp_reference).colwise().squaredNorm().mean());
+      };
+      filter.peak_before = walk::peakZmpError(filter.before, pattern.zmp_reference);
+      filter.peak_after = walk::peakZmpError(filter.after, pattern.zmp_reference);
+      filter.rms_before = rms(filter.before);
+      filter.rms_after = rms(filter.after);
+      char buf[160];
+      std::snprintf(buf, sizeof(buf), "; multibody ZMP error peak %.3f -> %.3f mm, rms %.3f -> %.3f mm",
+                    1e3 * filter.peak_before, 1e3 * filter.peak_after, 1e3 * filter.rms_before,
+                    1e3 * filter.rms_after);
+      filter_text = buf;
+    }
     const std::string source = options.plan.empty() ? "<built-in default plan>" : options.plan;
     if (options.format == "json" && options.out.empty()) options.out = "-";
     if (!options.out.empty()) {
-      writeOutput(options.out,
-                  options.format == "csv" ? csv(generator.pattern()) : json(generator, source));
+      writeOutput(options.out, options.format == "csv" ? csv(pattern, filter)
+                                                       : json(generator, pattern, filter, source));
     }
-    const walk::ZmpErrorStats e = walk::zmpErrorStats(generator.pattern());
+    const walk::ZmpErrorStats e = walk::zmpErrorStats(pattern);
     std::FILE* summary = options.out == "-" ? stderr : stdout;
     std::fprintf(summary,
                  "walk-pattern: %s: %zu steps, %.3f s, %ld samples (T = %g s, preview %d samples); "
-                 "ZMP error max %.3f mm, rms %.3f mm%s%s\n",
+                 "cart-table ZMP error max %.3f mm, rms %.3f mm%s%s%s\n",
                  source.c_str(), plan.steps.size(), generator.schedule().duration(),
                  static_cast<long>(generator.samples()), plan.sample_period,
-                 plan.previewSamples(), 1e3 * e.max, 1e3 * e.rms,
+                 plan.previewSamples(), 1e3 * e.max, 1e3 * e.rms, filter_text.c_str(),
                  options.out.empty() || options.out == "-" ? "" : "; wrote ",
                  options.out.empty() || options.out == "-" ? "" : options.out.c_str());
     return 0;

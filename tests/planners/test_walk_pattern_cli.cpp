@@ -156,6 +156,29 @@ TEST(WalkPatternCli, ErrorsExitNonZeroWithOneMessage) {
   expectFailure("'" + kScratch + "/broken.yaml'", 1, "broken.yaml");
 }
 
+// --dynamic-filter adds the multibody ZMP columns and lowers its error (JSON summary).
+TEST(WalkPatternCli, DynamicFilter) {
+  const std::string file = kScratch + "/filtered.csv";
+  const ProgramRun r = run("--dynamic-filter --out '" + file + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream f(file);
+  std::string header;
+  std::getline(f, header);
+  const std::vector<std::string> columns = split(header, ',');
+  ASSERT_EQ(columns.size(), 25u);
+  EXPECT_EQ(columns[23], "mb_zmp_x");
+  EXPECT_EQ(columns[24], "mb_zmp_y");
+  const ProgramRun j = run("--dynamic-filter --format json");
+  ASSERT_EQ(j.status, 0) << j.err;
+  auto number = [&](const std::string& key) {
+    const std::size_t at = j.out.find("\"" + key + "\": ");
+    EXPECT_NE(at, std::string::npos) << key;
+    return at == std::string::npos ? 0.0 : std::stod(j.out.substr(at + key.size() + 4));
+  };
+  EXPECT_LT(number("multibody_zmp_error_peak_after"), number("multibody_zmp_error_peak_before"));
+  EXPECT_LT(number("multibody_zmp_error_rms_after"), number("multibody_zmp_error_rms_before"));
+}
+
 TEST(WalkPatternCli, Help) {
   const ProgramRun r = run("--help");
   EXPECT_EQ(r.status, 0);
