@@ -80,6 +80,28 @@ TEST(QpNoAllocation, CounterTripsOnDeliberateAllocation) {
   EXPECT_GE(g_allocations.load(), 1);
 }
 
+#ifndef NDEBUG
+// With assertions on, Eigen's guard itself aborts on an allocation, here and inside the library.
+TEST(QpNoAllocationDeathTest, EigenGuardTripsOnDeliberateAllocation) {
+  EXPECT_DEATH(
+      {
+        Eigen::internal::set_is_malloc_allowed(false);
+        Eigen::VectorXd v(100);
+        v.setZero();
+      },
+      "heap allocation is forbidden");
+  EXPECT_DEATH(
+      {
+        ActiveSetQpSolver as(20, 30);
+        const auto q = test::makeRandomQp(20, 30, 1);
+        QpResult fresh;  // must be resized inside solve()
+        Eigen::internal::set_is_malloc_allowed(false);
+        as.solve(q.ref(), fresh);
+      },
+      "heap allocation is forbidden");
+}
+#endif
+
 TEST(QpNoAllocation, ActiveSetSolveColdWarmInfeasibleNotConvex) {
   ActiveSetQpSolver as(150, 300);
   const auto big = test::makeRandomQp(150, 300, 2);

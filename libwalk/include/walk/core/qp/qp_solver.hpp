@@ -82,9 +82,15 @@ class QpSolver {
 /// Starts at the unconstrained minimum x = -H^-1 g using H = LL' and J = L^-T, adds equalities,
 /// then repeatedly the most violated constraint (two-sided rows and bounds as pairs of one-sided
 /// constraints, at most one side active), keeping the QR factorisation J'N = [R; 0] of the active
-/// normals N up to date with Givens rotations; an active constraint whose multiplier would turn
-/// negative is dropped. The dual objective rises monotonically; an unbounded dual step (no
-/// blocking multiplier, new normal dependent on the active ones) proves infeasibility.
+/// normals N up to date (a Householder reflection when a constraint is added, Givens rotations
+/// when one is dropped); an active constraint whose multiplier would turn negative is dropped.
+/// The dual objective rises monotonically; an unbounded dual step (no blocking multiplier, new
+/// normal dependent on the active ones) proves infeasibility. Linearly dependent equalities are
+/// skipped if consistent (else infeasible). The final point and multipliers are recomputed from
+/// the active set with one step of iterative refinement. Rows of C with at most 4 nonzeros
+/// (friction pyramids) are handled as sparse rows. Warm start: the previous active set is put
+/// into the factorisation, the equality-constrained point computed, and constraints with
+/// negative multipliers dropped before the dual iterations resume.
 /// Cost per solve: one Cholesky factorisation (n^3/3) and one triangular inverse (n^3/6), skipped
 /// when H is bit-identical to the previous solve's (QpSettings::reuse_factorization), then
 /// O(n^2 + m n) per active-set change. All workspace is allocated in the constructor.
