@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <vector>
 
@@ -58,6 +59,9 @@ TEST(PreviewGains, MatchPublishedValues) {
   // The closed loop is stable.
   EXPECT_LT(gains.closed_loop_poles_abs.maxCoeff(), 1.0);
   EXPECT_LE(gains.riccati_residual, 1e-10);
+  std::printf("K_e = %.4f, K_x = [%.3f, %.3f, %.4f], DARE residual %.2g, %d doubling steps\n",
+              gains.integral, gains.state(0), gains.state(1), gains.state(2),
+              gains.riccati_residual, gains.riccati_iterations);
 }
 
 // The doubling solution equals the limit of the plain Riccati difference equation.
@@ -171,6 +175,8 @@ TEST(PreviewControl, TracksLateralStepsAndImprovesWithPreview) {
     const walk::PreviewController controller(model, referenceWeights(samples));
     const Tracked out = run(controller, pattern.reference);
     errors.push_back(maxErrorAwayFromJumps(pattern, out.zmp, guard));
+    std::printf("preview %.1f s: max ZMP error away from jumps %.4f mm\n", preview,
+                1e3 * errors.back());
   }
   EXPECT_LE(errors.back(), 2e-3) << "max ZMP error with 1.6 s preview";
   for (std::size_t i = 1; i < errors.size(); ++i) {

@@ -109,7 +109,8 @@ class PreviewController {
              Eigen::Ref<Eigen::VectorXd> jerk) const;
 
   /// track() of both axes at once: reference and sums 2 x n, initial states (3 x 2, column 0
-  /// the x axis), states of x and y (3 x n each), ZMP and jerk (2 x n). No allocation.
+  /// the x axis), states of x and y (3 x n each), ZMP and jerk (2 x n). No allocation. Uses
+  /// the structure of the cart-table A (unit upper triangular) and C = [1 0 -z_c/g].
   void trackXY(const Eigen::Ref<const Eigen::Matrix2Xd>& reference,
                const Eigen::Ref<const Eigen::Matrix2Xd>& sums,
                const Eigen::Matrix<double, 3, 2>& initial, Eigen::Ref<Eigen::Matrix3Xd> states_x,
