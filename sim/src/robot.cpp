@@ -54,6 +54,9 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
 
 double wrapToPi(double a) { return std::remainder(a, 2.0 * M_PI); }
 
+// Joints closer than this to a position stop get no motor warm start [rad or m].
+constexpr double kStopMargin = 0.02;
+
 // A collision shape of a body: kind, dimensions and pose in the body link frame.
 struct ShapeSpec {
   enum Kind { Box, Sphere, Cylinder, Capsule } kind = Box;
@@ -90,6 +93,16 @@ struct Robot::Impl final : StepHook {
     dJointFeedback feedback{};
     Eigen::Vector3d lever = Eigen::Vector3d::Zero();  // child CoM - anchor before the step
     Eigen::Vector3d axis_w = Eigen::Vector3d::UnitZ();  // world axis before the step
+    // QuickStep warm start (hinges): the joint's constraint wrench on the child at the end of
+    // the last step, world: force at the anchor, torque perpendicular to the axis, and the
+    // torque along the axis (motor); applied as external forces before the next step.
+    Eigen::Vector3d warm_force = Eigen::Vector3d::Zero();
+    Eigen::Vector3d warm_torque = Eigen::Vector3d::Zero();
+    double warm_motor = 0.0;
+    // What beforeStep() applied this step (added back to the solver's correction afterwards).
+    Eigen::Vector3d applied_force = Eigen::Vector3d::Zero();
+    Eigen::Vector3d applied_torque = Eigen::Vector3d::Zero();
+    double applied_motor = 0.0;
   };
   struct LinkInfo {
     std::string name;
@@ -173,6 +186,8 @@ struct Robot::Impl final : StepHook {
 
   void beforeStep() override {
     const double h = w->config.time_step;
+    const double warm_fraction = w->config.warm_start;
+    const bool warm = warm_fraction > 0.0;
     for (std::size_t j = 0; j < joints.size(); ++j) {
       JointInfo& ji = joints[j];
       const Eigen::Index k = static_cast<Eigen::Index>(j);
@@ -210,6 +225,41 @@ struct Robot::Impl final : StepHook {
         dJointGetSliderAxis(ji.id, ax);
       }
       ji.axis_w = toEigen(ax);
+      if (hinge && warm) {
+        // Warm start: the hinge's constraint wrench of the last step, applied as external
+        // forces in the current geometry (force at each body's anchor, torque perpendicular
+        // to the current axis), so the solver only computes the change. For the equality rows
+        // this shifts the unknowns without changing the problem. The motor torque along the
+        // axis is shifted too, with the motor's bound reduced by it so that the total stays
+        // within the effort limit; not near a stop (ODE shares the stop and motor row).
+        dVector3 anchor1, anchor2;
+        dJointGetHingeAnchor(ji.id, anchor1);
+        dJointGetHingeAnchor2(ji.id, anchor2);
+        const Eigen::Vector3d& a = ji.axis_w;
+        ji.applied_force = warm_fraction * ji.warm_force;
+        ji.applied_torque = warm_fraction * (ji.warm_torque - a * a.dot(ji.warm_torque));
+        const bool near_stop = std::isfinite(lower[k]) && lower[k] > -M_PI && upper[k] < M_PI &&
+                               (q[k] < lower[k] + kStopMargin || q[k] > upper[k] - kStopMargin);
+        ji.applied_motor = 0.0;
+        if (motor_fmax > 0.0 && !near_stop) {
+          // At most half the bound, so that the solver keeps a range of at least half the
+          // bound on both sides of zero (a saturated motor can still let go).
+          const double cap = 0.5 * motor_fmax;
+          ji.applied_motor = std::clamp(warm_fraction * ji.warm_motor, -cap, cap);
+          if (std::isfinite(motor_fmax)) motor_fmax -= std::abs(ji.applied_motor);
+          // The motor row is soft (qd_new = target - CFM tau): the solver's part delta of
+          // tau = applied + delta satisfies it with the target lowered by CFM * applied.
+          motor_vel -= motor_cfm * ji.applied_motor;
+        }
+        const Eigen::Vector3d& f = ji.applied_force;
+        const Eigen::Vector3d t = ji.applied_torque + ji.applied_motor * a;
+        dBodyID child = bodies[static_cast<std::size_t>(ji.body)].id;
+        dBodyID parent = bodies[static_cast<std::size_t>(bodies[static_cast<std::size_t>(ji.body)].parent)].id;
+        dBodyAddForceAtPos(child, f.x(), f.y(), f.z(), anchor1[0], anchor1[1], anchor1[2]);
+        dBodyAddTorque(child, t.x(), t.y(), t.z());
+        dBodyAddForceAtPos(parent, -f.x(), -f.y(), -f.z(), anchor2[0], anchor2[1], anchor2[2]);
+        dBodyAddTorque(parent, -t.x(), -t.y(), -t.z());
+      }
       if (hinge) {
         dJointSetHingeParam(ji.id, dParamVel, motor_vel);
         dJointSetHingeParam(ji.id, dParamFMax, motor_fmax);
@@ -233,19 +283,28 @@ struct Robot::Impl final : StepHook {
 
   void afterStep() override {
     readJoints();
-    if (config.actuation == ActuatorMode::Servo) {
-      // Motor (and stop) torque about the joint axis, from the joint's constraint feedback on
-      // the child body: torque about the anchor projected on the axis.
-      for (std::size_t j = 0; j < joints.size(); ++j) {
-        const JointInfo& ji = joints[j];
-        const Eigen::Index k = static_cast<Eigen::Index>(j);
-        const Eigen::Vector3d f = toEigen(ji.feedback.f1), t = toEigen(ji.feedback.t1);
-        if (ji.type == JointType::Prismatic) {
-          tau[k] += f.dot(ji.axis_w);
-        } else {
-          tau[k] += (t + ji.lever.cross(f)).dot(ji.axis_w);
-        }
+    const bool warm = w->config.warm_start > 0.0;
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      JointInfo& ji = joints[j];
+      const Eigen::Index k = static_cast<Eigen::Index>(j);
+      // The joint's constraint wrench on the child body: the solver's part (feedback) plus
+      // the warm start applied before the step; torque about the anchor.
+      Eigen::Vector3d f = toEigen(ji.feedback.f1);
+      if (ji.type == JointType::Prismatic) {
+        if (config.actuation == ActuatorMode::Servo) tau[k] += f.dot(ji.axis_w);
+        continue;
       }
+      Eigen::Vector3d t = toEigen(ji.feedback.t1) + ji.lever.cross(f);
+      if (warm) {
+        f += ji.applied_force;
+        t += ji.applied_torque + ji.applied_motor * ji.axis_w;
+        const double along = t.dot(ji.axis_w);
+        ji.warm_force = f;
+        ji.warm_torque = t - along * ji.axis_w;
+        ji.warm_motor = along;
+      }
+      // Motor (and stop) torque about the joint axis.
+      if (config.actuation == ActuatorMode::Servo) tau[k] += t.dot(ji.axis_w);
     }
     const double h = w->config.time_step;
     for (std::size_t t = 0; t < tracked.size(); ++t) {
@@ -621,6 +680,11 @@ void Robot::setState(const Eigen::Isometry3d& base, const Eigen::VectorXd& q,
   m.q = qv;
   m.qd = qdv;
   m.tau.setZero();
+  for (auto& ji : m.joints) {
+    ji.warm_force.setZero();
+    ji.warm_torque.setZero();
+    ji.warm_motor = 0.0;
+  }
   m.readJoints();  // ODE's own reading, unwrapped around the requested q
   m.command = JointCommand::zero(m.q);
   for (std::size_t t = 0; t < m.tracked.size(); ++t) {

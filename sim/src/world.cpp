@@ -47,6 +47,9 @@ void validate(const WorldConfig& c) {
   require(c.time_step > 0 && std::isfinite(c.time_step), "time_step", "a number > 0",
           c.time_step);
   require(c.iterations >= 1, "iterations", "an integer >= 1", c.iterations);
+  require(c.sor > 0 && c.sor < 2, "sor", "a number in (0, 2)", c.sor);
+  require(c.warm_start >= 0 && c.warm_start <= 1, "warm_start", "a number in [0, 1]",
+          c.warm_start);
   require(c.joint_erp >= 0 && c.joint_erp <= 1, "joint_erp", "a number in [0, 1]", c.joint_erp);
   require(c.joint_cfm >= 0, "joint_cfm", "a number >= 0", c.joint_cfm);
   require(c.contact.stiffness > 0 && std::isfinite(c.contact.stiffness), "contact.stiffness",
@@ -135,6 +138,7 @@ World::World(const WorldConfig& config) : impl_(std::make_unique<Impl>()) {
   dWorldSetERP(m.world, config.joint_erp);
   dWorldSetCFM(m.world, config.joint_cfm);
   dWorldSetQuickStepNumIterations(m.world, config.iterations);
+  dWorldSetQuickStepW(m.world, config.sor);
   dWorldSetContactSurfaceLayer(m.world, 0.0);
   dWorldSetContactMaxCorrectingVel(m.world, dInfinity);
   dWorldSetAutoDisableFlag(m.world, 0);
@@ -218,7 +222,9 @@ void World::step() {
 
   // Contacts for this step.
   m.feedback_used = 0;
-  dSpaceCollide(m.dynamic_space, &m, &Impl::nearCallback);
+  // Pairs inside the dynamic space: only free bodies collide there (robot geometry has no
+  // robot bit in its collide bits), so without free bodies the pass finds nothing.
+  if (!m.free_bodies.empty()) dSpaceCollide(m.dynamic_space, &m, &Impl::nearCallback);
   dSpaceCollide2(reinterpret_cast<dGeomID>(m.dynamic_space),
                  reinterpret_cast<dGeomID>(m.terrain_space), &m, &Impl::nearCallback);
 

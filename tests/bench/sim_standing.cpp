@@ -4,8 +4,10 @@
 //                         rtf_cpu = simulated s per CPU s of this process)
 //
 // Goal: at least 100x on one core. Each iteration simulates 1 s (1000 steps, control and log
-// at 1 kHz) of the shipped standing scenario, with the Dantzig (exact LCP) solver the
-// scenarios use and with QuickStep (8 sweeps) for comparison.
+// at 1 kHz, CSV on) of the shipped standing scenario with its own solver settings (QuickStep,
+// warm-started joints; see the scenario files), and with the exact Dantzig LCP for comparison.
+//
+//   bench_sim_standing --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <ctime>
@@ -29,15 +31,20 @@ std::optional<walk::sim::Posture> postures(const std::string& name, const std::s
                             walk::robots::quadrupedNominalBaseHeight()};
 }
 
-void standing(benchmark::State& state, const char* scenario, const char* method) {
+void standing(benchmark::State& state, const char* scenario, bool dantzig) {
   const std::string path = std::string(WALK_SOURCE_DIR) + "/sim/scenarios/" + scenario;
   const std::string csv =
       (std::filesystem::temp_directory_path() / "walk_bench_sim_standing.csv").string();
   double simulated = 0.0, cpu = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
+    std::vector<std::string> overrides = {"duration=1.0"};
+    if (dantzig) {
+      overrides.push_back("world.method=dantzig");
+      overrides.push_back("world.warm_start=0");
+    }
     auto s = walk::sim::loadScenario(path, walk::sim::ControllerRegistry::withBuiltins(),
-                                     &postures, {"duration=1.0", std::string("world.method=") + method});
+                                     &postures, overrides);
     walk::sim::Simulation sim(s.setup, std::move(s.controller));
     walk::sim::CsvLog log(csv, sim.robot().jointNames(), sim.robot().feet(),
                           sim.controller().referenceNames());
@@ -60,13 +67,13 @@ void standing(benchmark::State& state, const char* scenario, const char* method)
 
 }  // namespace
 
-BENCHMARK_CAPTURE(standing, biped_dantzig, "biped_stand_hold.yaml", "dantzig")
+BENCHMARK_CAPTURE(standing, biped, "biped_stand_hold.yaml", false)
     ->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(standing, quadruped_dantzig, "quadruped_stand_hold.yaml", "dantzig")
+BENCHMARK_CAPTURE(standing, quadruped, "quadruped_stand_hold.yaml", false)
     ->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(standing, biped_quickstep, "biped_stand_hold.yaml", "quickstep")
+BENCHMARK_CAPTURE(standing, biped_dantzig, "biped_stand_hold.yaml", true)
     ->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(standing, quadruped_quickstep, "quadruped_stand_hold.yaml", "quickstep")
+BENCHMARK_CAPTURE(standing, quadruped_dantzig, "quadruped_stand_hold.yaml", true)
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

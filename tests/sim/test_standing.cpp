@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "walk/models/robots.hpp"
 #include "walk/sim/hold_controller.hpp"
+#include "walk/sim/scenario.hpp"
 #include "walk/sim/simulation.hpp"
 
 namespace {
@@ -104,6 +106,88 @@ TEST(Standing, BipedUnderHold) {
 
 TEST(Standing, QuadrupedUnderHold) {
   expectStanding(stand(quadrupedSetup(walk::sim::StepMethod::Dantzig), 300.0, 8.0), "quadruped");
+}
+
+TEST(WarmStart, ChangesNothingButRoundOffInAnExactSolve) {
+  // Dantzig solves each step exactly, so starting the joints from their last wrenches (the
+  // unknowns shifted by a known part) must give the same motion.
+  SimulationSetup cold = bipedSetup(walk::sim::StepMethod::Dantzig);
+  cold.run.duration = 0.5;
+  SimulationSetup warm = cold;
+  warm.world.warm_start = 1.0;
+  walk::sim::HoldConfig hold{3000.0, 300.0};
+  Simulation a(cold, std::make_unique<walk::sim::HoldController>(hold));
+  Simulation b(warm, std::make_unique<walk::sim::HoldController>(hold));
+  a.run();
+  b.run();
+  ASSERT_EQ(a.status(), walk::sim::RunStatus::Completed);
+  ASSERT_EQ(b.status(), walk::sim::RunStatus::Completed);
+  // The two runs did move (settling on the contacts) and moved alike.
+  EXPECT_GT((a.robot().jointPositions() - cold.robot.q).norm(), 1e-4);
+  EXPECT_LT((a.robot().jointPositions() - b.robot().jointPositions()).norm(), 1e-8);
+  EXPECT_LT((a.robot().basePose().translation() - b.robot().basePose().translation()).norm(),
+            1e-9);
+  EXPECT_LT((a.robot().jointTorques() - b.robot().jointTorques()).norm(), 1e-5);
+}
+
+std::optional<walk::sim::Posture> nominal(const std::string& name, const std::string& urdf) {
+  if (name != "nominal") return std::nullopt;
+  if (std::filesystem::equivalent(urdf, walk::robots::bipedUrdfPath())) {
+    return walk::sim::Posture{walk::robots::bipedNominalStance(),
+                              walk::robots::bipedNominalBaseHeight()};
+  }
+  return walk::sim::Posture{walk::robots::quadrupedNominalStance(),
+                            walk::robots::quadrupedNominalBaseHeight()};
+}
+
+// The shipped standing scenarios with their (fast, QuickStep) solver settings and without
+// sensor noise, for 6 s: after 1 s of settling the base height stays within 0.5 mm of its
+// value at 1 s, the base tilts less than 0.03 rad and the CoM moves less than 12 mm (the
+// Dantzig solver: 0.013 mm, 0.013 rad, 5 mm for the biped); over the last 0.5 s the feet carry
+// M g within 1 % and the CoP is within 2 mm of the CoM projection.
+void expectShippedScenarioStands(const char* file) {
+  auto s = walk::sim::loadScenario(std::string(WALK_SOURCE_DIR) + "/sim/scenarios/" + file,
+                                   walk::sim::ControllerRegistry::withBuiltins(), &nominal,
+                                   {"duration=6.0"});
+  ASSERT_EQ(s.setup.world.method, walk::sim::StepMethod::QuickStep) << file;
+  s.setup.imu = walk::sim::ImuConfig{};
+  s.setup.imu.link = "imu";
+  Simulation sim(s.setup, std::move(s.controller));
+  const double weight = sim.robot().totalMass() * 9.81;
+  double z1 = 0.0, drift = 0.0, fz = 0.0;
+  Eigen::Vector2d cop = Eigen::Vector2d::Zero(), com = Eigen::Vector2d::Zero();
+  int samples = 0;
+  while (sim.step()) {
+    const double t = sim.world().time(), z = sim.robot().basePose().translation().z();
+    if (std::abs(t - 1.0) < 1e-9) z1 = z;
+    if (t > 1.0) drift = std::max(drift, std::abs(z - z1));
+    if (t > 5.5) {
+      const auto& d = sim.sensors();
+      for (std::size_t i = 0; i < d.feet.size(); ++i) {
+        fz += (sim.robot().linkPose(sim.robot().footLink(static_cast<int>(i))).linear() *
+               d.feet[i].force).z();
+      }
+      cop += d.zmp.head<2>();
+      com += d.com.head<2>();
+      ++samples;
+    }
+  }
+  const auto& r = sim.result();
+  ASSERT_EQ(r.status, walk::sim::RunStatus::Completed) << file << ": " << r.message;
+  EXPECT_LT(drift, 0.5e-3) << file;
+  EXPECT_LT(r.max_base_tilt, 0.03) << file;
+  EXPECT_LT(r.max_com_displacement, 12e-3) << file;
+  ASSERT_GT(samples, 0);
+  EXPECT_NEAR(fz / samples, weight, 0.01 * weight) << file;
+  EXPECT_LT((cop - com).norm() / samples, 2e-3) << file;
+}
+
+TEST(Standing, ShippedBipedScenarioStandsUnderItsQuickStepSolver) {
+  expectShippedScenarioStands("biped_stand_hold.yaml");
+}
+
+TEST(Standing, ShippedQuadrupedScenarioStandsUnderItsQuickStepSolver) {
+  expectShippedScenarioStands("quadruped_stand_hold.yaml");
 }
 
 TEST(Push, ChangesTheBaseMomentumByItsImpulse) {

@@ -26,6 +26,16 @@
 ///           the joint state at the start of the step (an explicit PD, like a motor driver).
 /// Both are saturated at the URDF effort limit (a missing or zero effort means unlimited).
 /// URDF <dynamics damping> adds -d qd; <dynamics friction> adds Coulomb friction (torque mode).
+///
+/// Warm start (WorldConfig::warm_start = b > 0): before each step every hinge applies b times
+/// its constraint wrench of the last step as external forces in the current geometry (force
+/// f at each body's anchor, +f on the child and -f on the parent; torque perpendicular to the
+/// current axis; motor torque tau_m along it, at most half the motor's force bound), and the
+/// motor row is shifted to match: bound fmax - |tau_m|, target velocity lowered by
+/// CFM tau_m (the row reads qd_new = target - CFM tau). This lies in the span of the joint's
+/// constraint rows, so the solver computes only the change; an exact (Dantzig) solve is
+/// unchanged, QuickStep's sweeps start near the answer. No motor warm start within
+/// 0.02 rad (or m) of a stop, where ODE shares the stop and motor row.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -18,7 +18,7 @@
 ///     feet: [r_sole, l_sole]          # foot force/torque sensors (link names)
 ///     actuation: servo                # servo | torque
 ///   world: {time_step: 0.001, gravity: [0, 0, -9.81], method: dantzig, iterations: 8,
-///           joint_erp: 0.2, joint_cfm: 1e-10,
+///           sor: 1.3, warm_start: 0, joint_erp: 0.2, joint_cfm: 1e-10,
 ///           contact: {stiffness: 5e5, damping: 2e3, friction: 0.8, max_contacts: 4}}
 ///   terrain: {type: plane, height: 0}  # + slope_angle, slope_direction | stair_* | rough_*
 ///   sensors: {imu: {link: imu, position: [0, 0, 0], rpy: [0, 0, 0], gyro_noise: 0,

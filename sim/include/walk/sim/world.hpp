@@ -63,6 +63,15 @@ struct WorldConfig {
   /// so runs are deterministic even with worlds stepping in parallel threads; above 8 the
   /// world saves and restores ODE's random seed around the step under a process-wide lock.
   int iterations = 8;
+  /// QuickStep successive over-relaxation factor w (0 < w < 2; ODE's default 1.3).
+  double sor = 1.3;
+  /// Warm start of the robot joints, a fraction in [0, 1] (0: off). ODE starts every step's
+  /// constraint solve from zero forces, which a few QuickStep sweeps cannot bring up to the
+  /// load of a standing robot; with warm_start = b each hinge starts from b times its
+  /// constraint wrench and motor torque of the last step (see robot.hpp). For the exact
+  /// Dantzig solver this changes nothing but round-off; below 1 it damps the internal forces
+  /// of closed loops (two feet on the ground), which PGS does not determine.
+  double warm_start = 0.0;
   /// Error reduction of the robot joints (ODE global ERP, 0..1).
   double joint_erp = 0.2;
   /// Constraint force mixing of the robot joints (ODE global CFM, >= 0).
