@@ -38,8 +38,14 @@ extern "C" void* realloc(void* p, std::size_t n) {
 namespace {
 
 TEST(NoAllocation, SimulationStepAllocatesNothingAfterWarmUp) {
-  for (bool biped : {true, false}) {
+  for (auto [biped, quickstep] : {std::pair{true, false}, std::pair{false, false},
+                                   std::pair{true, true}, std::pair{false, true}}) {
     walk::sim::SimulationSetup s;
+    if (quickstep) {  // the shipped standing scenarios' solver: QuickStep, warm-started joints
+      s.world.method = walk::sim::StepMethod::QuickStep;
+      s.world.sor = 1.0;
+      s.world.warm_start = 0.9;
+    }
     s.robot.urdf = biped ? walk::robots::bipedUrdfPath() : walk::robots::quadrupedUrdfPath();
     s.robot.base_pose.translation() =
         Eigen::Vector3d(0, 0, biped ? walk::robots::bipedNominalBaseHeight()
@@ -62,7 +68,8 @@ TEST(NoAllocation, SimulationStepAllocatesNothingAfterWarmUp) {
     g_counting = true;
     for (int k = 0; k < 500; ++k) sim.step(&log);
     g_counting = false;
-    EXPECT_EQ(g_allocations.load(), 0) << (biped ? "biped" : "quadruped");
+    EXPECT_EQ(g_allocations.load(), 0)
+        << (biped ? "biped" : "quadruped") << (quickstep ? ", quickstep" : ", dantzig");
     log.close();
   }
 }
