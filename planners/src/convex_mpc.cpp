@@ -93,6 +93,7 @@ struct ConvexMpc::Workspace {
   std::vector<Eigen::Matrix3d> Mt;  // (N*N)
   std::vector<Eigen::Vector3d> MF;  // (N*N)
   bool h_ready = false;             // H assembled for the current problem
+  bool blocks_ready = false;        // Mt, MF computed for the current problem
   // ---- structured dual active-set solver
   Eigen::MatrixXd Mw;               // (6N x 6N) M
   Eigen::MatrixXd X;                // (6N x 6N) R I + M P (Woodbury system)
@@ -227,7 +228,8 @@ ConvexMpc::ConvexMpc(const ConvexMpcConfig& config)
     w.Bk.assign(N, Workspace::Mat12X::Zero(12, 12));
     w.PBk.assign(N, Workspace::Mat12X::Zero(12, 12));
     w.Kk.assign(N, Workspace::MatX12::Zero(12, 12));
-    w.Fk.assign(N, Eigen::LLT<Workspace::MatXX>(12));
+    const Workspace::MatXX identity = Workspace::MatXX::Identity(12, 12);
+    w.Fk.assign(N, Eigen::LLT<Workspace::MatXX>(identity));
     w.kff.assign(N, Workspace::VecX::Zero(12));
     w.xs.setZero(12, N + 1);
     w.is_active.assign(6 * 4 * N, 0);
@@ -275,6 +277,71 @@ void ConvexMpc::referenceFromCommand(
     col(9) = c1 * command.velocity.x() - s1 * command.velocity.y();
     col(10) = s1 * command.velocity.x() + c1 * command.velocity.y();
   }
+}
+
+/// Wrench-space Hessian blocks M^F_jl, M^tau_jl (j >= l) by the block recursion over the
+/// rotational chain, one column step l at a time: O(N^2) 3x3 blocks.
+static void computeWrenchBlocks(ConvexMpc::Workspace& w, const Eigen::Matrix<double, 12, 1>& q,
+                         double dt, double m) {
+  const int N = w.N;
+  const Eigen::Vector3d qp = q.segment<3>(3), qv = q.segment<3>(9);
+  Vec6 qz;
+  qz << q.segment<3>(0), q.segment<3>(6);
+  const Eigen::Vector3d wp = qp * (dt * dt / m) * (dt * dt / m);
+  const Eigen::Vector3d wv = qv * (dt / m) * (dt / m);
+  for (int l = 0; l < N; ++l) {
+    const int cl = w.count[l];
+    if (cl == 0) continue;
+    // S_{l+1} = E_l, S_{k+1} = A_k S_k.
+    Mat63& S1 = w.S[l + 1];
+    S1.topRows<3>() = (0.5 * dt * dt) * w.Rz[l].transpose();
+    S1.bottomRows<3>().setIdentity();
+    S1.bottomRows<3>() *= dt;
+    for (int k = l + 1; k < N; ++k) {
+      w.S[k + 1] = w.S[k];
+      w.S[k + 1].topRows<3>() += dt * (w.Rz[k].transpose() * w.S[k].bottomRows<3>());
+    }
+    Mat63 Lam = Mat63::Zero();
+    for (int j = N - 1; j >= l; --j) {
+      // Lam_{j,l} = Qz S_{j+1} + A_{j+1}' Lam_{j+1,l}
+      if (j < N - 1) Lam.bottomRows<3>() += dt * (w.Rz[j + 1] * Lam.topRows<3>());
+      Lam += qz.asDiagonal() * w.S[j + 1];
+      const int cj = w.count[j];
+      if (cj == 0) continue;
+      // M^s_jl = E_j' Lam, M^tau = I_j^-1 M^s I_l^-1.
+      const Eigen::Matrix3d Ms =
+          (0.5 * dt * dt) * (w.Rz[j] * Lam.topRows<3>()) + dt * Lam.bottomRows<3>();
+      const Eigen::Matrix3d Mt = w.Iinv[j] * Ms * w.Iinv[l];
+      const Eigen::Vector3d MF = w.Tp(j, l) * wp + w.Tv(j, l) * wv;
+      w.Mt[j * N + l] = Mt;
+      w.MF[j * N + l] = MF;
+    }
+  }
+  w.blocks_ready = true;
+}
+
+/// Factorisation of the structured solver: by flop estimate, or as configured.
+/// Dense Cholesky n^3/3 (+ assembly), Woodbury LU (2/3)(6s)^3 plus M P (s: steps with
+/// contact), Riccati about 10^4 + 1.7 10^3 c per step (c feet) plus nothing O(N^2).
+static int chooseFactorization(const ConvexMpc::Workspace& w, MpcFactorization f) {
+  switch (f) {
+    case MpcFactorization::DenseCholesky: return 0;
+    case MpcFactorization::Woodbury: return 1;
+    case MpcFactorization::Riccati: return 2;
+    default: break;
+  }
+  int steps = 0, feet = 0;
+  for (int j = 0; j < w.N; ++j) {
+    steps += w.count[j] > 0;
+    feet += w.count[j];
+  }
+  const double n = 3.0 * feet;
+  const double blocks = 60.0 * w.N * w.N;  // O(N^2) wrench blocks (dense and Woodbury only)
+  const double fd = n * n * n / 3.0 + 30.0 * n * n + blocks;
+  const double s6 = 6.0 * steps;
+  const double fw = (2.0 / 3.0) * s6 * s6 * s6 + 8.0 * s6 * s6 + blocks;
+  const double fr = 1.0e4 * w.N + 1.7e3 * feet;
+  return (fr < fd && fr < fw) ? 2 : (fw < fd ? 1 : 0);
 }
 
 bool ConvexMpc::condense(const ConvexMpcProblem& pb, bool need_hessian) {
@@ -378,38 +445,12 @@ bool ConvexMpc::condense(const ConvexMpcProblem& pb, bool need_hessian) {
     }
   }
 
-  // --- Hessian by block recursion over the rotational chain, one column step l at a time.
-  const Eigen::Vector3d wp = qp * (dt * dt / m) * (dt * dt / m);
-  const Eigen::Vector3d wv = qv * (dt / m) * (dt / m);
-  for (int l = 0; l < N; ++l) {
-    const int cl = w.count[l];
-    if (cl == 0) continue;
-    // S_{l+1} = E_l, S_{k+1} = A_k S_k.
-    Mat63& S1 = w.S[l + 1];
-    S1.topRows<3>() = (0.5 * dt * dt) * w.Rz[l].transpose();
-    S1.bottomRows<3>().setIdentity();
-    S1.bottomRows<3>() *= dt;
-    for (int k = l + 1; k < N; ++k) {
-      w.S[k + 1] = w.S[k];
-      w.S[k + 1].topRows<3>() += dt * (w.Rz[k].transpose() * w.S[k].bottomRows<3>());
-    }
-    Mat63 Lam = Mat63::Zero();
-    for (int j = N - 1; j >= l; --j) {
-      // Lam_{j,l} = Qz S_{j+1} + A_{j+1}' Lam_{j+1,l}
-      if (j < N - 1) Lam.bottomRows<3>() += dt * (w.Rz[j + 1] * Lam.topRows<3>());
-      Lam += qz.asDiagonal() * w.S[j + 1];
-      const int cj = w.count[j];
-      if (cj == 0) continue;
-      // M^s_jl = E_j' Lam, M^tau = I_j^-1 M^s I_l^-1.
-      const Eigen::Matrix3d Ms =
-          (0.5 * dt * dt) * (w.Rz[j] * Lam.topRows<3>()) + dt * Lam.bottomRows<3>();
-      const Eigen::Matrix3d Mt = w.Iinv[j] * Ms * w.Iinv[l];
-      const Eigen::Vector3d MF = w.Tp(j, l) * wp + w.Tv(j, l) * wv;
-      w.Mt[j * N + l] = Mt;
-      w.MF[j * N + l] = MF;
-    }
-  }
+  // --- Factorisation the structured solver will use, then the wrench-space Hessian blocks
+  // (skipped for the Riccati factorisation, which needs none of them).
+  w.mode = config_.structured_qp ? chooseFactorization(w, config_.factorization) : 0;
   w.h_ready = false;
+  w.blocks_ready = false;
+  if (need_hessian || w.mode != 2) computeWrenchBlocks(w, q, dt, m);
   if (need_hessian) assembleHessian(w, config_.force_weight);
 
   // --- Friction pyramid rows (general constraints) and normal-force bounds (simple bounds).
@@ -624,22 +665,8 @@ QpStatus ConvexMpc::solveStructured(ConvexMpcSolution& solution) {
   const double R = config_.force_weight, mu = config_.mu;
   const double tol = config_.qp.tolerance;
 
-  // ---- Factorisation: dense Cholesky of H if n is small against the wrench dimension 6N,
-  // the Woodbury form H^-1 = (I - G'(R I + M P)^-1 M G) / (2R) (P = G G') otherwise.
-  int steps = 0;
-  for (int j = 0; j < N; ++j) steps += w.count[j] > 0;
-  // Estimated flops: dense Cholesky n^3/3 (+ assembly), Woodbury LU (2/3)(6s)^3 plus M P,
-  // Riccati about 10^4 + 1.7 10^3 c per step (c feet).
-  const double fd = n * double(n) * n / 3.0 + 30.0 * n * n;
-  const double s6 = 6.0 * steps;
-  const double fw = (2.0 / 3.0) * s6 * s6 * s6 + 8.0 * s6 * s6;
-  const double fr = 1.0e4 * N + 1.7e3 * feet;
-  switch (config_.factorization) {
-    case MpcFactorization::DenseCholesky: w.mode = 0; break;
-    case MpcFactorization::Woodbury: w.mode = 1; break;
-    case MpcFactorization::Riccati: w.mode = 2; break;
-    default: w.mode = (fr < fd && fr < fw) ? 2 : (fw < fd ? 1 : 0);
-  }
+  // ---- Factorisation chosen in condense(): dense Cholesky of H, the Woodbury form
+  // H^-1 = (I - G'(R I + M P)^-1 M G) / (2R) (P = G G'), or the Riccati recursion.
   w.woodbury = w.mode == 1;
   std::optional<Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>>> llt;
   if (w.mode == 2) {
@@ -647,6 +674,7 @@ QpStatus ConvexMpc::solveStructured(ConvexMpcSolution& solution) {
     for (int k = 0; k < N; ++k)
       if (w.count[k] > 0 && w.Fk[k].info() != Eigen::Success) return QpStatus::NotConvex;
   } else if (w.mode == 0) {
+    if (!w.blocks_ready) computeWrenchBlocks(w, config_.state_weights, config_.dt, model_.mass());
     if (!w.h_ready) assembleHessian(w, R);
     w.Hfac.topLeftCorner(n, n) = w.H.topLeftCorner(n, n);
     Eigen::Ref<Eigen::MatrixXd> hf(w.Hfac.topLeftCorner(n, n));
@@ -864,7 +892,10 @@ QpStatus ConvexMpc::solveStructured(ConvexMpcSolution& solution) {
 
 QpProblemRef ConvexMpc::lastQp() const {
   Workspace& w = *ws_;
-  if (!w.h_ready && w.n > 0) assembleHessian(w, config_.force_weight);
+  if (!w.h_ready && w.n > 0) {
+    if (!w.blocks_ready) computeWrenchBlocks(w, config_.state_weights, config_.dt, model_.mass());
+    assembleHessian(w, config_.force_weight);
+  }
   return QpProblemRef{w.H.topLeftCorner(w.n, w.n), w.g.head(w.n), w.C.topLeftCorner(w.m, w.n),
                       w.lb.head(w.m),           w.ub.head(w.m), w.lx.head(w.n),
                       w.ux.head(w.n)};
