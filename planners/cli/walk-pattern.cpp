@@ -9,7 +9,7 @@
 // --dynamic-filter corrects the CoM for the multibody ZMP of the shipped biped
 // (models/robots/biped.urdf, whole-body IK) and adds its multibody ZMP (mb_zmp_x, mb_zmp_y)
 // to the CSV and its error statistics to the JSON summary.
-// Output: CSV of the sampled pattern or a JSON summary, to FILE ("-" for stdout); a one-line
+// Output: CSV of the sampled pattern (9 decimals) or a JSON summary, to FILE ("-" for stdout); a one-line
 // summary goes to stdout (stderr when the output itself goes to stdout). Exit status 0 on
 // success, 1 on a plan or output error, 2 on a command-line error; one message on stderr.
 
@@ -123,6 +123,34 @@ struct FilterReport {
   double peak_before = 0, peak_after = 0, rms_before = 0, rms_after = 0;
 };
 
+// Appends v with 9 decimals (1 nm, 1 nm/s, 1 nrad), trailing zeros dropped: integer
+// arithmetic, several times faster than the shortest round-trip text of every double.
+void appendFixed(std::string& out, double v) {
+  if (!std::isfinite(v) || std::abs(v) >= 9e9) {
+    append(out, v);
+    return;
+  }
+  long long scaled = std::llround(v * 1e9);
+  if (scaled < 0) {
+    out += '-';
+    scaled = -scaled;
+  }
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), scaled / 1000000000);
+  out.append(buf, r.ptr);
+  long long fraction = scaled % 1000000000;
+  if (fraction == 0) return;
+  char digits[9];
+  for (int i = 8; i >= 0; --i) {
+    digits[i] = static_cast<char>('0' + fraction % 10);
+    fraction /= 10;
+  }
+  int used = 9;
+  while (digits[used - 1] == '0') --used;
+  out += '.';
+  out.append(digits, static_cast<std::size_t>(used));
+}
+
 std::string csv(const walk::WalkingPattern& p, const FilterReport& filter) {
   std::string out;
   out.reserve(static_cast<std::size_t>(p.size()) * 300 + 256);
@@ -131,11 +159,11 @@ std::string csv(const walk::WalkingPattern& p, const FilterReport& filter) {
       "zmp_x,zmp_y,right_x,right_y,right_z,right_yaw,left_x,left_y,left_z,left_yaw,support";
   out += filter.on ? ",mb_zmp_x,mb_zmp_y\n" : "\n";
   for (Eigen::Index k = 0; k < p.size(); ++k) {
-    append(out, p.time(k));
+    appendFixed(out, p.time(k));
     auto col = [&](const auto& m) {
       for (Eigen::Index i = 0; i < m.rows(); ++i) {
         out += ',';
-        append(out, m(i, k));
+        appendFixed(out, m(i, k));
       }
     };
     col(p.com_position);

@@ -85,14 +85,18 @@ TEST(WalkPatternCli, CsvColumnsAndRows) {
   std::string line;
   Eigen::Index k = 0;
   std::set<std::string> supports;
+  ASSERT_GT(p.com_acceleration.row(1).cwiseAbs().minCoeff(), -1.0);  // (p is filled)
   while (std::getline(f, line)) {
     const std::vector<std::string> cells = split(line, ',');
     ASSERT_EQ(cells.size(), expected.size()) << line;
     ASSERT_LT(k, p.size());
-    EXPECT_EQ(std::stod(cells[0]), p.time(k));
-    EXPECT_EQ(std::stod(cells[2]), p.com_position(1, k));  // shortest round-trip text
-    EXPECT_EQ(std::stod(cells[13]), p.zmp(1, k));
-    EXPECT_EQ(std::stod(cells[21]), p.foot_pose[1](3, k));
+    // Nine decimals.
+    EXPECT_NEAR(std::stod(cells[0]), p.time(k), 6e-10);
+    EXPECT_NEAR(std::stod(cells[2]), p.com_position(1, k), 6e-10);
+    EXPECT_NEAR(std::stod(cells[8]), p.com_acceleration(1, k), 6e-10);
+    EXPECT_NEAR(std::stod(cells[13]), p.zmp(1, k), 6e-10);
+    EXPECT_NEAR(std::stod(cells[16]), p.foot_pose[0](2, k), 6e-10);
+    EXPECT_NEAR(std::stod(cells[21]), p.foot_pose[1](3, k), 6e-10);
     supports.insert(cells.back());
     ++k;
   }
