@@ -16,7 +16,7 @@ function(walk_add_library name)
     # A component whose sources have not been written yet still makes a (nearly empty) library,
     # so that targets depending on it link.
     set(placeholder ${CMAKE_CURRENT_BINARY_DIR}/walk_${name}_component.cpp)
-    file(WRITE ${placeholder} "namespace walk { extern const char* const k_${name}_component; const char* const k_${name}_component = \"${name}\"; }\n")
+    file(CONFIGURE OUTPUT ${placeholder} CONTENT "namespace walk { extern const char* const k_${name}_component; const char* const k_${name}_component = \"${name}\"; }\n")
     set(sources ${placeholder})
   endif()
   add_library(${target} ${sources} ${headers})
