@@ -17,6 +17,13 @@
 ///    (same gains) that starts at rest at zero; its CoM dx(k) is added to the CoM of the
 ///    pattern. The multibody ZMP of c + dx is then p_mb + (cart-table ZMP of dx) ~ p_ref, up to
 ///    the difference between the robot's response and the cart table's.
+///
+/// Measured with models/robots/biped.urdf (tests/planners/test_preview_dynamic_filter.cpp):
+/// on the default plan one pass lowers the peak multibody ZMP error from 45.4 to 13.5 mm and
+/// the rms from 21.0 to 3.2 mm. The remaining peak is the start-up of the second stage, which
+/// starts at rest while the error already varies within its horizon (t = 0.01 s); with an
+/// initial stand of 3.2 s instead of 1.6 s the peak falls to 7.7 mm (at swing lift-off).
+/// Further passes lower the rms (0.76 mm after two) but not the peak.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

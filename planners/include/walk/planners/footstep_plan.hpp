@@ -9,7 +9,8 @@
 ///   com_height: 0.8            # z_c, CoM height above the ground [m], > 0
 ///   gravity: 9.81              # g [m/s^2], > 0
 ///   sample_period: 0.005       # T [s], > 0
-///   preview_horizon: 1.6       # preview length [s] (or preview_samples: 320, exactly one)
+///   preview_horizon: 1.6       # preview length [s] (or preview_samples: 320, exactly one;
+///                              # a null value counts as absent)
 ///   weights: {qe: 1.0, qx: [0.0, 0.0, 0.0], r: 1.0e-6}  # preview-control cost weights
 ///   timing:
 ///     single_support: 0.8          # swing time of one step [s]
