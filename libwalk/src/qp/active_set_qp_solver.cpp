@@ -364,22 +364,30 @@ QpStatus GoldfarbIdnani::run(QpResult& result, bool warm_start) {
     finish(result, QpStatus::NotConvex);
     return QpStatus::NotConvex;
   }
+  // Row norms and sparse-row structure of C in one pass down its (contiguous) columns.
+  w_.row_nnz.head(m_).setZero();
+  w_.row_scale.head(m_).setZero();
+  for (int i = 0; i < n_; ++i) {
+    const auto col = p_.C.col(i);
+    for (int j = 0; j < m_; ++j) {
+      const double c = col[j];
+      if (c == 0.0) continue;
+      w_.row_scale[j] += c * c;
+      const int k = w_.row_nnz[j]++;
+      if (k < kSparseRow) {
+        w_.row_index[j * kSparseRow + k] = i;
+        w_.row_value[j * kSparseRow + k] = c;
+      }
+    }
+  }
   bool all_sparse = true;
   for (int j = 0; j < m_; ++j) {
-    int nnz = 0;
-    for (int i = 0; i < n_; ++i) {
-      const double c = p_.C(j, i);
-      if (c == 0.0) continue;
-      if (nnz < kSparseRow) {
-        w_.row_index[j * kSparseRow + nnz] = i;
-        w_.row_value[j * kSparseRow + nnz] = c;
-      }
-      ++nnz;
+    if (w_.row_nnz[j] > kSparseRow) {
+      w_.row_nnz[j] = -1;
+      all_sparse = false;
     }
-    w_.row_nnz[j] = nnz <= kSparseRow ? nnz : -1;
-    all_sparse = all_sparse && nnz <= kSparseRow;
-    const double nrm = p_.C.row(j).norm();
-    w_.row_scale[j] = nrm > 0.0 ? 1.0 / nrm : 0.0;
+    const double sq = w_.row_scale[j];
+    w_.row_scale[j] = sq > 0.0 ? 1.0 / std::sqrt(sq) : 0.0;
   }
   w_.all_rows_sparse = all_sparse;
   state.head(m_ + n_).setZero();

@@ -251,7 +251,8 @@ QpStatus IpoptQpSolver::solve(const QpProblemRef& p, QpResult& result, bool warm
     for (Eigen::Index j = 0; j < m; ++j) {
       viol = std::max(viol, std::max(p.lb[j] - cx[j], cx[j] - p.ub[j]));
       // Active where the row is at a finite bound (within the feasibility tolerance).
-      const double tol = impl_->settings.tolerance * (1.0 + std::abs(cx[j]));
+      // Interior point: a side is reported active within 1e-6 (relative), an approximation.
+      const double tol = 1e-6 * (1.0 + std::abs(cx[j]));
       if (p.lb[j] == p.ub[j]) {
         result.active_constraints[j] = qp_active::kEquality;
       } else if (std::abs(cx[j] - p.lb[j]) <= tol) {
@@ -263,7 +264,7 @@ QpStatus IpoptQpSolver::solve(const QpProblemRef& p, QpResult& result, bool warm
   }
   for (Eigen::Index i = 0; i < n; ++i) {
     viol = std::max(viol, std::max(p.lx[i] - x[i], x[i] - p.ux[i]));
-    const double tol = impl_->settings.tolerance * (1.0 + std::abs(x[i]));
+    const double tol = 1e-6 * (1.0 + std::abs(x[i]));
     if (p.lx[i] == p.ux[i]) {
       result.active_bounds[i] = qp_active::kEquality;
     } else if (std::abs(x[i] - p.lx[i]) <= tol) {

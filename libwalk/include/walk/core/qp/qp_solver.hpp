@@ -118,7 +118,8 @@ class ActiveSetQpSolver final : public QpSolver {
 
 /// Ipopt (interior point, MUMPS) on the same problem, through a TNLP with constant Jacobian and
 /// Hessian. Allocates on every solve; meant as the independent reference and as a user-selectable
-/// backend. warm_start starts Ipopt from the previous primal solution (same n, m).
+/// backend. warm_start starts Ipopt from the previous primal solution (same n, m). Its active set
+/// is approximate: a side within 1e-6 (relative) of the solution is reported active.
 class IpoptQpSolver final : public QpSolver {
  public:
   IpoptQpSolver(int max_variables, int max_constraints, QpSettings settings = {});
