@@ -24,9 +24,11 @@ CartTableModel::CartTableModel(const CartTableConfig& config) : config_(config) 
   requirePositive(config.gravity, "gravity");
   const double t = config.sample_period;
   // Exact discretisation of the triple integrator (input held constant over a sample).
+  // clang-format off
   a_ << 1.0, t, t * t / 2.0,
         0.0, 1.0, t,
         0.0, 0.0, 1.0;
+  // clang-format on
   b_ << t * t * t / 6.0, t * t / 2.0, t;
   c_ << 1.0, 0.0, -config.com_height / config.gravity;
 }

@@ -9,8 +9,8 @@
 // --dynamic-filter corrects the CoM for the multibody ZMP of the shipped biped
 // (models/robots/biped.urdf, whole-body IK) and adds its multibody ZMP (mb_zmp_x, mb_zmp_y)
 // to the CSV and its error statistics to the JSON summary.
-// Output: CSV of the sampled pattern (9 decimals) or a JSON summary, to FILE ("-" for stdout); a one-line
-// summary goes to stdout (stderr when the output itself goes to stdout). Exit status 0 on
+// Output: CSV of the sampled pattern (9 decimals) or a JSON summary, to FILE ("-" for stdout); a
+// one-line summary goes to stdout (stderr when the output itself goes to stdout). Exit status 0 on
 // success, 1 on a plan or output error, 2 on a command-line error; one message on stderr.
 
 #include <charconv>
@@ -302,17 +302,15 @@ int main(int argc, char** argv) {
     FilterReport filter;
     std::string filter_text;
     if (options.dynamic_filter) {
-      const walk::RobotModel robot =
-          walk::RobotModel::fromUrdfFile(walk::robots::bipedUrdfPath());
-      walk::DynamicFilter dynamic(robot, walk::robots::bipedNominalStance(),
-                                  plan.sample_period);
+      const walk::RobotModel robot = walk::RobotModel::fromUrdfFile(walk::robots::bipedUrdfPath());
+      walk::DynamicFilter dynamic(robot, walk::robots::bipedNominalStance(), plan.sample_period);
       const walk::MultibodyZmpStatus status =
           dynamic.filter(generator, pattern, filter.before, filter.after);
       if (!status.ok) {
-        throw walk::Error("--dynamic-filter: whole-body IK of " + walk::robots::bipedUrdfPath() +
-                          " failed at t = " +
-                          std::to_string(status.failed_sample * plan.sample_period) +
-                          " s (feet or CoM out of the robot's reach)");
+        throw walk::Error(
+            "--dynamic-filter: whole-body IK of " + walk::robots::bipedUrdfPath() +
+            " failed at t = " + std::to_string(status.failed_sample * plan.sample_period) +
+            " s (feet or CoM out of the robot's reach)");
       }
       filter.on = true;
       auto rms = [&](const Eigen::Matrix2Xd& z) {
@@ -323,7 +321,8 @@ int main(int argc, char** argv) {
       filter.rms_before = rms(filter.before);
       filter.rms_after = rms(filter.after);
       char buf[160];
-      std::snprintf(buf, sizeof(buf), "; multibody ZMP error peak %.3f -> %.3f mm, rms %.3f -> %.3f mm",
+      std::snprintf(buf, sizeof(buf),
+                    "; multibody ZMP error peak %.3f -> %.3f mm, rms %.3f -> %.3f mm",
                     1e3 * filter.peak_before, 1e3 * filter.peak_after, 1e3 * filter.rms_before,
                     1e3 * filter.rms_after);
       filter_text = buf;
@@ -340,8 +339,8 @@ int main(int argc, char** argv) {
                  "walk-pattern: %s: %zu steps, %.3f s, %ld samples (T = %g s, preview %d samples); "
                  "cart-table ZMP error max %.3f mm, rms %.3f mm%s%s%s\n",
                  source.c_str(), plan.steps.size(), generator.schedule().duration(),
-                 static_cast<long>(generator.samples()), plan.sample_period,
-                 plan.previewSamples(), 1e3 * e.max, 1e3 * e.rms, filter_text.c_str(),
+                 static_cast<long>(generator.samples()), plan.sample_period, plan.previewSamples(),
+                 1e3 * e.max, 1e3 * e.rms, filter_text.c_str(),
                  options.out.empty() || options.out == "-" ? "" : "; wrote ",
                  options.out.empty() || options.out == "-" ? "" : options.out.c_str());
     return 0;

@@ -34,7 +34,8 @@ FootState FootTrajectories::evaluate(int foot, int phase_index, double t) const 
     return state;
   }
   const double tau = std::clamp(t - p.start, 0.0, p.duration);
-  const SwingTrajectory::Sample sample = swings_[static_cast<std::size_t>(phase_index)].evaluate(tau);
+  const SwingTrajectory::Sample sample =
+      swings_[static_cast<std::size_t>(phase_index)].evaluate(tau);
   state.position = sample.position;
   state.velocity = sample.velocity;
   state.acceleration = sample.acceleration;

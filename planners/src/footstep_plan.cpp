@@ -32,10 +32,10 @@ bool solesOverlap(const FootPose& a, const FootPose& b, const SoleSize& sole) {
     for (int i = 0; i < 2; ++i) {
       const Eigen::Vector2d axis = r->col(i);
       // Half extents of both rectangles projected on the axis.
-      const double ea = half(0) * std::abs(axis.dot(ra.col(0))) +
-                        half(1) * std::abs(axis.dot(ra.col(1)));
-      const double eb = half(0) * std::abs(axis.dot(rb.col(0))) +
-                        half(1) * std::abs(axis.dot(rb.col(1)));
+      const double ea =
+          half(0) * std::abs(axis.dot(ra.col(0))) + half(1) * std::abs(axis.dot(ra.col(1)));
+      const double eb =
+          half(0) * std::abs(axis.dot(rb.col(0))) + half(1) * std::abs(axis.dot(rb.col(1)));
       if (std::abs(axis.dot(d)) >= ea + eb - margin) return false;
     }
   }
@@ -49,7 +49,8 @@ double lateralOffset(const FootPose& reference, const FootPose& other) {
 }
 
 std::optional<PlanIssue> positive(const std::string& key, double v) {
-  if (!std::isfinite(v) || v <= 0.0) return PlanIssue{key, "expected a finite number > 0, got " + num(v)};
+  if (!std::isfinite(v) || v <= 0.0)
+    return PlanIssue{key, "expected a finite number > 0, got " + num(v)};
   return std::nullopt;
 }
 
@@ -97,8 +98,8 @@ std::optional<PlanIssue> findIssue(const FootstepPlan& p) {
   };
   for (const auto& [key, v] : phases) {
     if (v < t * (1.0 - 1e-9)) {
-      return PlanIssue{key, "expected a duration >= sample_period (" + num(t) +
-                                " s), got " + num(v) + " (inconsistent with the sampling)"};
+      return PlanIssue{key, "expected a duration >= sample_period (" + num(t) + " s), got " +
+                                num(v) + " (inconsistent with the sampling)"};
     }
   }
   auto finitePose = [](const Eigen::Vector2d& position, double yaw) {
@@ -124,9 +125,10 @@ std::optional<PlanIssue> findIssue(const FootstepPlan& p) {
     const std::string key = "steps[" + std::to_string(i) + "]";
     if (!finitePose(s.position, s.yaw)) return PlanIssue{key, "expected finite position and yaw"};
     if (i > 0 && s.foot == p.steps[i - 1].foot) {
-      return PlanIssue{key + ".foot", std::string("expected '") +
-                                          footName(s.foot == Foot::Right ? Foot::Left : Foot::Right) +
-                                          "' (the feet alternate), got '" + footName(s.foot) + "'"};
+      return PlanIssue{key + ".foot",
+                       std::string("expected '") +
+                           footName(s.foot == Foot::Right ? Foot::Left : Foot::Right) +
+                           "' (the feet alternate), got '" + footName(s.foot) + "'"};
     }
     const int swing = static_cast<int>(s.foot);
     const FootPose& stance = feet[1 - swing];
@@ -238,8 +240,9 @@ void load(const ConfigNode& n, FootstepPlan& p) {
   const bool horizon = given(n, "preview_horizon");
   const bool samples = given(n, "preview_samples");
   if (horizon && samples) {
-    n.fail("preview_samples", "give the preview as preview_horizon [s] or preview_samples, "
-                              "not both");
+    n.fail("preview_samples",
+           "give the preview as preview_horizon [s] or preview_samples, "
+           "not both");
   }
   if (samples) {
     n.required("preview_samples", p.preview_samples, NumberCheck::atLeast(1));

@@ -123,8 +123,8 @@ PreviewGains computePreviewGains(const CartTableModel& model, const PreviewContr
   qt.block<3, 3>(1, 1) = config.qx.asDiagonal();
 
   PreviewGains gains;
-  gains.riccati = solveDare(at, bt, qt, config.r, &gains.riccati_residual,
-                            &gains.riccati_iterations);
+  gains.riccati =
+      solveDare(at, bt, qt, config.r, &gains.riccati_residual, &gains.riccati_iterations);
   const Eigen::Matrix4d& p = gains.riccati;
   const double denom = config.r + bt.dot(p * bt);
   const Eigen::RowVector4d k = bt.transpose() * p * at / denom;

@@ -46,8 +46,8 @@ StepSchedule::StepSchedule(const FootstepPlan& plan) {
     const int step = static_cast<int>(i);
     push(timing.double_support, SupportPhase::Double, zmp, target, step);
     SchedulePhase* single =
-        push(timing.single_support, stance == 0 ? SupportPhase::Right : SupportPhase::Left,
-             target, target, step);
+        push(timing.single_support, stance == 0 ? SupportPhase::Right : SupportPhase::Left, target,
+             target, step);
     single->swing = swing;
     single->landing = FootPose{s.position, s.yaw};
     feet[swing] = single->landing;

@@ -4,7 +4,8 @@
 //   - the preview sum by the backward recursion against the direct O(N) sum
 //     (BM_PreviewSum/recursion vs BM_PreviewSum/direct, and the whole CoM generation with each);
 //   - the whole walk-pattern process writing CSV, goal <= 30 ms (BM_WalkPatternProcess).
-// Run: build/bin/bench_preview_control --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+// Run: build/bin/bench_preview_control --benchmark_repetitions=10
+// --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
 #include <spawn.h>

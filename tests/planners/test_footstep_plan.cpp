@@ -62,8 +62,8 @@ TEST(FootstepPlan, OverridesReachEveryParameter) {
   EXPECT_EQ(p.previewSamples(), 200);
   EXPECT_DOUBLE_EQ(p.sole.width, 0.1);
   // And back to seconds over a plan given in samples.
-  const walk::FootstepPlan q = walk::loadFootstepPlan("", {"preview_samples=200",
-                                                           "preview_horizon=1.0"});
+  const walk::FootstepPlan q =
+      walk::loadFootstepPlan("", {"preview_samples=200", "preview_horizon=1.0"});
   EXPECT_EQ(q.previewSamples(), 200);  // the later override wins
 }
 

@@ -154,8 +154,7 @@ Tracked run(const walk::PreviewController& controller, const Eigen::VectorXd& re
   return out;
 }
 
-double maxErrorAwayFromJumps(const StepPattern& pattern, const Eigen::VectorXd& zmp,
-                             int guard) {
+double maxErrorAwayFromJumps(const StepPattern& pattern, const Eigen::VectorXd& zmp, int guard) {
   double worst = 0.0;
   for (Eigen::Index k = 0; k < zmp.size(); ++k) {
     bool near_jump = false;

@@ -16,7 +16,8 @@
 namespace {
 
 const walk::RobotModel& biped() {
-  static const walk::RobotModel model = walk::RobotModel::fromUrdfFile(walk::robots::bipedUrdfPath());
+  static const walk::RobotModel model =
+      walk::RobotModel::fromUrdfFile(walk::robots::bipedUrdfPath());
   return model;
 }
 
@@ -71,12 +72,14 @@ TEST(MultibodyZmp, RigidTranslationIsTheCartTable) {
   const double t = 0.005;
   for (Eigen::Index k = 2; k + 2 < n; ++k) {
     const Eigen::Index j = offset + k;
-    const Eigen::Vector2d cdd = (p.com_position.col(j + 2) - 2 * p.com_position.col(j) +
-                                 p.com_position.col(j - 2)).head<2>() / (4 * t * t);
+    const Eigen::Vector2d cdd =
+        (p.com_position.col(j + 2) - 2 * p.com_position.col(j) + p.com_position.col(j - 2))
+            .head<2>() /
+        (4 * t * t);
     const Eigen::Vector2d cart = p.com_position.col(j).head<2>() - (height / 9.81) * cdd;
     worst = std::max(worst, (zmp.col(k) - cart).norm());
-    const Eigen::Vector2d exact = p.com_position.col(j).head<2>() -
-                                  (height / 9.81) * p.com_acceleration.col(j).head<2>();
+    const Eigen::Vector2d exact =
+        p.com_position.col(j).head<2>() - (height / 9.81) * p.com_acceleration.col(j).head<2>();
     worst_exact = std::max(worst_exact, (zmp.col(k) - exact).norm());
   }
   EXPECT_LT(worst, 1e-9);
@@ -98,12 +101,15 @@ TEST(DynamicFilter, LowersThePeakMultibodyZmpErrorOnTheDefaultPlan) {
   EXPECT_LT(status.max_com_error, 1e-8);
   const double peak_before = walk::peakZmpError(before, pattern.zmp_reference);
   const double peak_after = walk::peakZmpError(after, pattern.zmp_reference);
-  const double rms_before = std::sqrt((before - pattern.zmp_reference).colwise().squaredNorm().mean());
-  const double rms_after = std::sqrt((after - pattern.zmp_reference).colwise().squaredNorm().mean());
-  std::printf("multibody ZMP error on the default plan: peak %.2f -> %.2f mm (-%.0f %%), "
-              "rms %.2f -> %.2f mm\n",
-              1e3 * peak_before, 1e3 * peak_after, 100 * (1 - peak_after / peak_before),
-              1e3 * rms_before, 1e3 * rms_after);
+  const double rms_before =
+      std::sqrt((before - pattern.zmp_reference).colwise().squaredNorm().mean());
+  const double rms_after =
+      std::sqrt((after - pattern.zmp_reference).colwise().squaredNorm().mean());
+  std::printf(
+      "multibody ZMP error on the default plan: peak %.2f -> %.2f mm (-%.0f %%), "
+      "rms %.2f -> %.2f mm\n",
+      1e3 * peak_before, 1e3 * peak_after, 100 * (1 - peak_after / peak_before), 1e3 * rms_before,
+      1e3 * rms_after);
   EXPECT_LT(peak_after, 0.5 * peak_before);
   EXPECT_LT(rms_after, 0.25 * rms_before);
   // The corrected pattern is still a cart-table pattern: p = x - (z_c / g) xdd.

@@ -34,8 +34,9 @@ TEST(WalkingPattern, ComEndsAtRestOverTheFinalZmp) {
     const Eigen::Index last = p.size() - 1;
     const Eigen::Vector2d final_zmp = p.zmp_reference.col(last);
     const walk::StepSchedule& schedule = generator.schedule();
-    EXPECT_LT((final_zmp - 0.5 * (schedule.finalFoot(0).position +
-                                  schedule.finalFoot(1).position)).norm(), 1e-12);
+    EXPECT_LT((final_zmp - 0.5 * (schedule.finalFoot(0).position + schedule.finalFoot(1).position))
+                  .norm(),
+              1e-12);
     EXPECT_LT((p.com_position.col(last).head<2>() - final_zmp).norm(), 1e-3);
     EXPECT_LT(p.com_velocity.col(last).norm(), 1e-3);      // m/s
     EXPECT_LT(p.com_acceleration.col(last).norm(), 1e-2);  // m/s^2
@@ -122,9 +123,9 @@ TEST(WalkingPattern, InvariantToShiftAndRotation) {
       const Eigen::Vector2d foot = r * pa.foot_pose[f].col(k).head<2>() + offset;
       worst = std::max(worst, (foot - pb.foot_pose[f].col(k).head<2>()).norm());
       worst = std::max(worst, std::abs(pa.foot_pose[f](2, k) - pb.foot_pose[f](2, k)));
-      worst_yaw = std::max(worst_yaw, std::abs(std::remainder(
-                                          pa.foot_pose[f](3, k) + angle - pb.foot_pose[f](3, k),
-                                          2 * M_PI)));
+      worst_yaw = std::max(
+          worst_yaw, std::abs(std::remainder(pa.foot_pose[f](3, k) + angle - pb.foot_pose[f](3, k),
+                                             2 * M_PI)));
     }
     const Eigen::Vector2d vel = r * pa.com_velocity.col(k).head<2>();
     worst_rate = std::max(worst_rate, (vel - pb.com_velocity.col(k).head<2>()).norm());

@@ -1,5 +1,6 @@
 // walk-pattern, run as a program: exit codes, messages, CSV columns, JSON summary, dump-plan.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -7,7 +8,6 @@
 #include <set>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
 #include "walk/planners/footstep_plan.hpp"
@@ -73,10 +73,9 @@ TEST(WalkPatternCli, CsvColumnsAndRows) {
   std::string header;
   std::getline(f, header);
   const std::vector<std::string> expected = {
-      "t",        "com_x",     "com_y",     "com_z",     "com_vx",  "com_vy",
-      "com_vz",   "com_ax",    "com_ay",    "com_az",    "zmp_ref_x", "zmp_ref_y",
-      "zmp_x",    "zmp_y",     "right_x",   "right_y",   "right_z", "right_yaw",
-      "left_x",   "left_y",    "left_z",    "left_yaw",  "support"};
+      "t",       "com_x",     "com_y",     "com_z",     "com_vx", "com_vy",   "com_vz",  "com_ax",
+      "com_ay",  "com_az",    "zmp_ref_x", "zmp_ref_y", "zmp_x",  "zmp_y",    "right_x", "right_y",
+      "right_z", "right_yaw", "left_x",    "left_y",    "left_z", "left_yaw", "support"};
   EXPECT_EQ(split(header, ','), expected);
   // One row per sample, numbers that read back to the library's pattern.
   walk::WalkingPatternGenerator generator(walk::defaultFootstepPlan());
@@ -107,8 +106,8 @@ TEST(WalkPatternCli, CsvColumnsAndRows) {
 TEST(WalkPatternCli, JsonSummary) {
   const ProgramRun r = run("--format json --set timing.single_support=0.7");
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* key : {"\"zmp_error\"", "\"max\"", "\"rms\"", "\"duration\"", "\"samples\"",
-                          "\"steps\": 10"}) {
+  for (const char* key :
+       {"\"zmp_error\"", "\"max\"", "\"rms\"", "\"duration\"", "\"samples\"", "\"steps\": 10"}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
   }
   // The override took effect: 1.6 + 10 (0.2 + 0.7) + 0.2 + 2.0 s.
@@ -131,7 +130,9 @@ TEST(WalkPatternCli, DumpPlanRoundTripsAndFilesWork) {
   EXPECT_EQ(slurp(kScratch + "/a.csv"), slurp(kScratch + "/b.csv"));
   // The shipped default plan file is the built-in default.
   ASSERT_EQ(run(std::string("'") + WALK_SOURCE_DIR + "/planners/plans/default.yaml' --out '" +
-                kScratch + "/c.csv'").status, 0);
+                kScratch + "/c.csv'")
+                .status,
+            0);
   ASSERT_EQ(run("--out '" + kScratch + "/d.csv'").status, 0);
   EXPECT_EQ(slurp(kScratch + "/c.csv"), slurp(kScratch + "/d.csv"));
 }

@@ -34,9 +34,9 @@ struct CartTableConfig {
 /// Discrete cart-table model (immutable after construction).
 class CartTableModel {
  public:
-  using State = Eigen::Vector3d;         ///< [x; xd; xdd] (3 x 1) [m, m/s, m/s^2]
-  using StateMatrix = Eigen::Matrix3d;   ///< A (3 x 3)
-  using InputMatrix = Eigen::Vector3d;   ///< B (3 x 1)
+  using State = Eigen::Vector3d;            ///< [x; xd; xdd] (3 x 1) [m, m/s, m/s^2]
+  using StateMatrix = Eigen::Matrix3d;      ///< A (3 x 3)
+  using InputMatrix = Eigen::Vector3d;      ///< B (3 x 1)
   using OutputMatrix = Eigen::RowVector3d;  ///< C (1 x 3)
 
   /// Builds A, B, C; throws walk::Error naming the parameter when one is not finite and > 0.

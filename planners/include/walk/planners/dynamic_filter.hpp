@@ -73,7 +73,7 @@ class MultibodyZmp {
   const RobotModel& model_;
   double sample_period_;
   RobotData data_;
-  std::vector<Eigen::Matrix3Xd> body_com_;          ///< per body (3 x n)
+  std::vector<Eigen::Matrix3Xd> body_com_;                   ///< per body (3 x n)
   std::vector<std::vector<Eigen::Matrix3d>> body_rotation_;  ///< per body, per sample
   Eigen::Matrix3Xd linear_, angular_, com_;
 };
@@ -105,7 +105,7 @@ class DynamicFilter {
   const RobotModel& model_;
   DynamicFilterConfig config_;
   WholeBodyIk ik_;
-  int leg_of_foot_[2] = {0, 1};  ///< robot leg index of the right (0) and left (1) foot
+  int leg_of_foot_[2] = {0, 1};     ///< robot leg index of the right (0) and left (1) foot
   Eigen::VectorXd initial_joints_;  ///< IK guess at the first sample (n_q)
   MultibodyZmp zmp_;
   std::vector<Eigen::Isometry3d> base_;

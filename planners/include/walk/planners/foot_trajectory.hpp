@@ -18,9 +18,9 @@ struct FootState {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();      ///< sole centre (3) [m]
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      ///< (3) [m/s]
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();  ///< (3) [m/s^2]
-  double yaw = 0.0;               ///< heading about world z [rad]
-  double yaw_rate = 0.0;          ///< [rad/s]
-  double yaw_acceleration = 0.0;  ///< [rad/s^2]
+  double yaw = 0.0;                                        ///< heading about world z [rad]
+  double yaw_rate = 0.0;                                   ///< [rad/s]
+  double yaw_acceleration = 0.0;                           ///< [rad/s^2]
 };
 
 /// The swing trajectories of a schedule (immutable).

@@ -50,18 +50,18 @@ struct PreviewControlConfig {
 
 /// Gains of the preview controller and the data of the backward recursion (all immutable).
 struct PreviewGains {
-  double integral = 0.0;                                    ///< K_e [m/s^3 per m s]
-  Eigen::RowVector3d state = Eigen::RowVector3d::Zero();    ///< K_x (1 x 3)
-  Eigen::VectorXd preview;                                  ///< K_d(1..N) (N x 1), K_d(1) = -K_e
-  Eigen::Matrix4d riccati = Eigen::Matrix4d::Zero();        ///< P (4 x 4)
+  double integral = 0.0;                                  ///< K_e [m/s^3 per m s]
+  Eigen::RowVector3d state = Eigen::RowVector3d::Zero();  ///< K_x (1 x 3)
+  Eigen::VectorXd preview;                                ///< K_d(1..N) (N x 1), K_d(1) = -K_e
+  Eigen::Matrix4d riccati = Eigen::Matrix4d::Zero();      ///< P (4 x 4)
   double riccati_residual = 0.0;  ///< |P - Ric(P)|_max / |P|_max after solving
   int riccati_iterations = 0;     ///< doubling steps used
-  Eigen::Matrix4d recursion_matrix = Eigen::Matrix4d::Zero();   ///< M = Ac' (4 x 4)
+  Eigen::Matrix4d recursion_matrix = Eigen::Matrix4d::Zero();        ///< M = Ac' (4 x 4)
   Eigen::RowVector4d recursion_output = Eigen::RowVector4d::Zero();  ///< c' (1 x 4)
-  Eigen::Vector4d recursion_input = Eigen::Vector4d::Zero();    ///< b (4 x 1)
-  Eigen::Vector4d recursion_tail = Eigen::Vector4d::Zero();     ///< M^N b (4 x 1)
-  Eigen::Vector4d recursion_constant = Eigen::Vector4d::Zero(); ///< sum_{j<N} M^j b (4 x 1)
-  Eigen::Vector4d closed_loop_poles_abs = Eigen::Vector4d::Zero();  ///< |eig(Ac)|, sorted
+  Eigen::Vector4d recursion_input = Eigen::Vector4d::Zero();         ///< b (4 x 1)
+  Eigen::Vector4d recursion_tail = Eigen::Vector4d::Zero();          ///< M^N b (4 x 1)
+  Eigen::Vector4d recursion_constant = Eigen::Vector4d::Zero();      ///< sum_{j<N} M^j b (4 x 1)
+  Eigen::Vector4d closed_loop_poles_abs = Eigen::Vector4d::Zero();   ///< |eig(Ac)|, sorted
 };
 
 /// Solves the DARE  P = Q + A' P A - A' P B (R + B' P B)^-1 B' P A  for a 4-state, 1-input

@@ -33,10 +33,10 @@ struct SchedulePhase {
   SupportPhase support = SupportPhase::Double;
   Eigen::Vector2d zmp_start = Eigen::Vector2d::Zero();  ///< ZMP reference at start (x, y) [m]
   Eigen::Vector2d zmp_end = Eigen::Vector2d::Zero();    ///< ZMP reference at end (x, y) [m]
-  FootPose feet[2];    ///< poses of the right (0) and left (1) foot at the start
-  int swing = -1;      ///< swinging foot (0 right, 1 left), -1 in double support
-  FootPose landing;    ///< where the swing foot lands (swing >= 0)
-  int step = -1;       ///< index of the plan step this phase belongs to, -1 stand / final
+  FootPose feet[2];  ///< poses of the right (0) and left (1) foot at the start
+  int swing = -1;    ///< swinging foot (0 right, 1 left), -1 in double support
+  FootPose landing;  ///< where the swing foot lands (swing >= 0)
+  int step = -1;     ///< index of the plan step this phase belongs to, -1 stand / final
 };
 
 /// The phases of a plan (immutable).

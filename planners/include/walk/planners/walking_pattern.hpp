@@ -42,10 +42,10 @@ struct WalkingPattern {
 
 /// ZMP error statistics of a pattern: |p - p_ref| over all samples (Euclidean in x, y).
 struct ZmpErrorStats {
-  double max = 0.0;         ///< max_k |p(k) - p_ref(k)| [m]
-  double rms = 0.0;         ///< root mean square [m]
-  double max_x = 0.0;       ///< max_k |p_x - p_ref,x| [m]
-  double max_y = 0.0;       ///< max_k |p_y - p_ref,y| [m]
+  double max = 0.0;    ///< max_k |p(k) - p_ref(k)| [m]
+  double rms = 0.0;    ///< root mean square [m]
+  double max_x = 0.0;  ///< max_k |p_x - p_ref,x| [m]
+  double max_y = 0.0;  ///< max_k |p_y - p_ref,y| [m]
 };
 
 /// Statistics of p - p_ref of a pattern.
