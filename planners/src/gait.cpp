@@ -1,17 +1,30 @@
 #include "walk/planners/gait.hpp"
 
 #include <cmath>
-#include <set>
 #include <sstream>
 
-#include <yaml-cpp/yaml.h>
-
+#include "walk/core/config/config.hpp"
 #include "walk/core/error.hpp"
 
 namespace walk {
 
 namespace {
 constexpr double kPhaseEps = 1e-9;  // segments; absorbs rounding of t / segment_duration
+
+// Reads the list `key` of one integer per leg (FR, FL, HR, HL), each within `check`.
+void readLegs(const ConfigNode& n, const std::string& key, std::array<int, 4>& legs,
+              const NumberCheck& check) {
+  const std::string expected = "a list of 4 integers (legs FR, FL, HR, HL)";
+  if (!n.has(key)) {  // the standard missing-key error, with this list's description
+    const std::string path = n.path().empty() ? key : n.path() + "." + key;
+    throw Error(n.location() + ": missing required key '" + path + "' (expected " + expected +
+                ")");
+  }
+  const ConfigNode list = n.child(key);
+  if (!list.isSequence() || list.size() != 4) list.failExpected(expected);
+  list.expectSequence(4);
+  for (std::size_t i = 0; i < 4; ++i) list[i].read(legs[i], check);
+}
 }
 
 double Gait::progress(int leg, double t) const {
@@ -89,54 +102,32 @@ std::vector<std::string> namedGaitNames() {
   return {"stand", "trot", "walk", "pace", "bound", "pronk", "gallop"};
 }
 
-Gait loadGait(const std::string& file) {
-  YAML::Node root;
+void load(const ConfigNode& n, Gait& g) {
+  n.expectMap();
+  n.required("name", g.name);
+  n.required("segments", g.segments, NumberCheck::atLeast(1));
+  n.required("segment_duration", g.segment_duration, NumberCheck::positive());
+  readLegs(n, "offsets", g.offsets, NumberCheck::between(0, g.segments - 1));
+  readLegs(n, "durations", g.durations, NumberCheck::between(0, g.segments));
   try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::Exception& e) {
-    throw Error(file + ": cannot read gait file: " + e.what());
-  }
-  if (!root.IsMap()) throw Error(file + ": a gait file must be a map");
-  const std::set<std::string> keys = {"name", "segments", "segment_duration", "offsets",
-                                      "durations"};
-  for (const auto& kv : root) {
-    const std::string k = kv.first.as<std::string>();
-    if (!keys.count(k)) throw Error(file + ": unknown key '" + k + "'");
-  }
-  for (const auto& k : keys) {
-    if (!root[k]) throw Error(file + ": missing key '" + k + "'");
-  }
-  Gait g;
-  auto read = [&](const std::string& key, auto& out) {
-    try {
-      out = root[key].as<std::decay_t<decltype(out)>>();
-    } catch (const YAML::Exception& e) {
-      throw Error(file + ": key '" + key + "': " + e.what());
-    }
-  };
-  read("name", g.name);
-  read("segments", g.segments);
-  read("segment_duration", g.segment_duration);
-  for (const char* key : {"offsets", "durations"}) {
-    const YAML::Node n = root[key];
-    if (!n.IsSequence() || n.size() != 4) {
-      throw Error(file + ": key '" + key + "' must be a list of 4 integers (FR, FL, HR, HL)");
-    }
-    auto& arr = std::string(key) == "offsets" ? g.offsets : g.durations;
-    for (int i = 0; i < 4; ++i) {
-      try {
-        arr[i] = n[i].as<int>();
-      } catch (const YAML::Exception&) {
-        throw Error(file + ": key '" + std::string(key) + "[" + std::to_string(i) +
-                    "]' must be an integer, got '" + n[i].as<std::string>() + "'");
-      }
-    }
-  }
-  try {
-    g.validate();
+    g.validate();  // the checks above already cover it; kept as the single source of truth
   } catch (const Error& e) {
-    throw Error(file + ": " + e.what());
+    n.fail(e.what());
   }
+}
+
+void save(ConfigWriter& w, const Gait& g) {
+  w.write("name", g.name);
+  w.write("segments", g.segments);
+  w.write("segment_duration", g.segment_duration);
+  w.write("offsets", g.offsets);
+  w.write("durations", g.durations);
+}
+
+Gait loadGait(const std::string& file) {
+  const ConfigFile config = ConfigFile::load(file);
+  Gait g;
+  loadConfig(config.root(), g);
   return g;
 }
 

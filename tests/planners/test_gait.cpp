@@ -3,7 +3,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <string>
+#include <vector>
 
+#include <walk/core/config/config.hpp>
 #include <walk/core/error.hpp>
 #include <walk/planners/gait.hpp>
 #include <walk/planners/gait_scheduler.hpp>
@@ -106,7 +109,20 @@ std::string writeTemp(const std::string& name, const std::string& text) {
   return path;
 }
 
-TEST(Gait, YamlErrorsNameTheKey) {
+std::string loadMessage(const std::string& file) {
+  try {
+    walk::loadGait(file);
+  } catch (const walk::Error& e) {
+    return std::string(e.what());
+  }
+  return std::string();
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(Gait, YamlErrorsNameFileLineAndKey) {
   const std::string unknown = writeTemp("gait_unknown.yaml",
       "name: x\nsegments: 10\nsegment_duration: 0.03\noffsets: [0,0,0,0]\n"
       "durations: [5,5,5,5]\nspeed: 1\n");
@@ -115,18 +131,74 @@ TEST(Gait, YamlErrorsNameTheKey) {
   const std::string bad = writeTemp("gait_bad.yaml",
       "name: x\nsegments: 10\nsegment_duration: 0.03\noffsets: [0,0,12,0]\n"
       "durations: [5,5,5,5]\n");
-  auto message = [](const std::string& file) {
-    try {
-      walk::loadGait(file);
-    } catch (const walk::Error& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  EXPECT_NE(message(unknown).find("speed"), std::string::npos);
-  EXPECT_NE(message(missing).find("segment_duration"), std::string::npos);
-  EXPECT_NE(message(bad).find("offsets[2]"), std::string::npos);
+  // Unknown key: named with its line (6) and column (1), and the keys accepted there.
+  const std::string u = loadMessage(unknown);
+  EXPECT_TRUE(contains(u, unknown + ":6:1")) << u;
+  EXPECT_TRUE(contains(u, "'speed'")) << u;
+  EXPECT_TRUE(contains(u, "segment_duration")) << u;
+  // Missing key: named, with what it expects.
+  const std::string m = loadMessage(missing);
+  EXPECT_TRUE(contains(m, missing + ":")) << m;
+  EXPECT_TRUE(contains(m, "missing required key 'segment_duration'")) << m;
+  EXPECT_TRUE(contains(m, "> 0")) << m;
+  // Out-of-range element: full key path, position of the element (line 4, column 15), the
+  // range implied by segments = 10 and the value found.
+  const std::string b = loadMessage(bad);
+  EXPECT_TRUE(contains(b, bad + ":4:15")) << b;
+  EXPECT_TRUE(contains(b, "key 'offsets[2]'")) << b;
+  EXPECT_TRUE(contains(b, "[0, 9]")) << b;
+  EXPECT_TRUE(contains(b, "got 12")) << b;
+  // A file that does not exist: named.
+  const std::string absent = std::string(WALK_BINARY_DIR) + "/no_such_gait.yaml";
+  EXPECT_TRUE(contains(loadMessage(absent), absent)) << loadMessage(absent);
   EXPECT_THROW(walk::namedGait("moonwalk"), walk::Error);
+}
+
+TEST(Gait, YamlRejectsEveryBadValueNamingItsKey) {
+  const std::string ok_head = "name: x\nsegments: 10\nsegment_duration: 0.03\n";
+  struct Case {
+    std::string text;
+    std::string key;  // the key path the message must name
+    std::string got;  // what the message must report as found
+  };
+  const std::vector<Case> cases = {
+      {ok_head + "offsets: [0,0,0]\ndurations: [5,5,5,5]\n", "key 'offsets'", "3 elements"},
+      {ok_head + "offsets: 0\ndurations: [5,5,5,5]\n", "key 'offsets'", "got"},
+      {ok_head + "offsets: [0,0,-1,0]\ndurations: [5,5,5,5]\n", "key 'offsets[2]'", "-1"},
+      {ok_head + "offsets: [0,0,0,0]\ndurations: [5,5.5,5,5]\n", "key 'durations[1]'", "5.5"},
+      {ok_head + "offsets: [0,0,0,0]\ndurations: [5,5,5,11]\n", "key 'durations[3]'", "11"},
+      {ok_head + "offsets: [0,0,0,0]\n", "'durations'", "4 integers"},
+      {"name: x\nsegments: 0\nsegment_duration: 0.03\noffsets: [0,0,0,0]\n"
+       "durations: [0,0,0,0]\n", "key 'segments'", "got 0"},
+      {"name: x\nsegments: 10\nsegment_duration: -0.03\noffsets: [0,0,0,0]\n"
+       "durations: [5,5,5,5]\n", "key 'segment_duration'", "-0.03"},
+      {"name: x\nsegments: 10\nsegment_duration: .nan\noffsets: [0,0,0,0]\n"
+       "durations: [5,5,5,5]\n", "key 'segment_duration'", "nan"},
+      {"name: [x]\nsegments: 10\nsegment_duration: 0.03\noffsets: [0,0,0,0]\n"
+       "durations: [5,5,5,5]\n", "key 'name'", "a list"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string file = writeTemp("gait_case_" + std::to_string(i) + ".yaml", cases[i].text);
+    const std::string msg = loadMessage(file);
+    EXPECT_TRUE(contains(msg, file + ":")) << i << ": " << msg;
+    EXPECT_TRUE(contains(msg, cases[i].key)) << i << ": " << msg;
+    EXPECT_TRUE(contains(msg, cases[i].got)) << i << ": " << msg;
+  }
+}
+
+TEST(Gait, SavedYamlLoadsBackToTheSameGait) {
+  // A segment duration with no short decimal form: the writer must keep every bit.
+  for (const auto& name : walk::namedGaitNames()) {
+    const Gait g = walk::namedGait(name, 1.0 / 30.0);
+    const walk::ConfigFile file = walk::ConfigFile::parse(walk::configToYaml(g), name);
+    Gait back;
+    walk::loadConfig(file.root(), back);
+    EXPECT_EQ(back.name, g.name);
+    EXPECT_EQ(back.segments, g.segments);
+    EXPECT_EQ(back.segment_duration, g.segment_duration) << name;
+    EXPECT_EQ(back.offsets, g.offsets) << name;
+    EXPECT_EQ(back.durations, g.durations) << name;
+  }
 }
 
 }  // namespace

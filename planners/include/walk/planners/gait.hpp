@@ -18,6 +18,9 @@
 
 namespace walk {
 
+class ConfigNode;
+class ConfigWriter;
+
 /// Contact table over a horizon: (4 x N), entry (leg, k) = 1 if the leg is in stance during
 /// horizon step k, 0 if it swings. Legs FR, FL, HR, HL.
 using ContactTable = Eigen::Matrix<int, 4, Eigen::Dynamic>;
@@ -59,9 +62,18 @@ Gait namedGait(const std::string& name, double segment_duration = 0.03);
 /// Names accepted by namedGait().
 std::vector<std::string> namedGaitNames();
 
-/// Load a gait from a YAML file with exactly the keys name, segments, segment_duration,
-/// offsets (4 integers), durations (4 integers). Unknown or missing keys and bad values throw
-/// walk::Error naming the file and key.
+/// Strict YAML loading (walk::ConfigNode convention, found by argument-dependent lookup): the
+/// map must have exactly the keys name (string), segments (integer >= 1), segment_duration
+/// (number > 0, s), offsets (4 integers in [0, segments), legs FR, FL, HR, HL) and durations
+/// (4 integers in [0, segments]). Errors are walk::Error naming file:line:column and key path
+/// (e.g. "offsets[2]"), with what was expected and what was found; unknown keys are rejected by
+/// finish() (walk::loadConfig).
+void load(const ConfigNode& node, Gait& gait);
+/// Writes the gait as the YAML map that load() reads.
+void save(ConfigWriter& writer, const Gait& gait);
+
+/// Loads a gait from a YAML file with load() and rejects unknown keys. Throws walk::Error
+/// naming the file, line, column and key.
 Gait loadGait(const std::string& file);
 
 }  // namespace walk
