@@ -14,11 +14,20 @@ namespace walk {
 namespace {
 
 TEST(RobotNoAllocation, CounterSeesAnAllocation) {
-  // The counter itself works: a vector allocation is seen.
+  // The counter itself works: a std::vector and a dynamic Eigen matrix (Eigen's own aligned
+  // allocator, called from inside a shared library of walk: RobotData) are both seen.
   test::AllocationCounter counter;
   std::vector<double> v(100);
   v[0] = 1.0;
   EXPECT_GE(counter.count(), 1);
+  const long before = counter.count();
+  Eigen::MatrixXd m = Eigen::MatrixXd::Random(7, 7);
+  EXPECT_GT(counter.count(), before);
+  const long before_library = counter.count();
+  const auto model = RobotModel::fromUrdfFile(dataPath("models/robots/quadruped.urdf"));
+  RobotData data(model);
+  EXPECT_GT(counter.count(), before_library + 10);
+  EXPECT_GT(m.norm(), 0.0);
 }
 
 TEST(RobotNoAllocation, KinematicsDynamicsAndIk) {
@@ -39,17 +48,25 @@ TEST(RobotNoAllocation, KinematicsDynamicsAndIk) {
     const Eigen::Isometry3d target = framePose(model, data, model.legs()[0].foot);
     Eigen::VectorXd q_ik = Eigen::VectorXd::Zero(model.nq());
 
-    test::AllocationCounter counter;
-    forwardKinematics(model, data, base, q);
-    for (const auto& leg : model.legs()) frameJacobian(model, data, leg.foot, J);
-    comJacobian(model, data, Jc);
-    gravityTorques(model, data, g);
-    massMatrix(model, data, M);
-    const Eigen::Matrix3d inertia = compositeInertia(model, data);
-    legMassMatrix(model, data, 0, m_leg);
-    legOperationalSpaceInertia(model, data, 0, rows, lambda);
-    const IkResult result = ik.solve(base, target, q_ik);
-    EXPECT_EQ(counter.count(), 0) << file;
+    // Each call on its own, so a failure names the allocating algorithm.
+    const auto allocations = [](auto&& call) {
+      test::AllocationCounter counter;
+      call();
+      return counter.count();
+    };
+    EXPECT_EQ(allocations([&] { forwardKinematics(model, data, base, q); }), 0) << file;
+    EXPECT_EQ(allocations([&] {
+                for (const auto& leg : model.legs()) frameJacobian(model, data, leg.foot, J);
+              }), 0) << file;
+    EXPECT_EQ(allocations([&] { comJacobian(model, data, Jc); }), 0) << file;
+    EXPECT_EQ(allocations([&] { gravityTorques(model, data, g); }), 0) << file;
+    EXPECT_EQ(allocations([&] { massMatrix(model, data, M); }), 0) << file;
+    Eigen::Matrix3d inertia;
+    EXPECT_EQ(allocations([&] { inertia = compositeInertia(model, data); }), 0) << file;
+    EXPECT_EQ(allocations([&] { legMassMatrix(model, data, 0, m_leg); }), 0) << file;
+    EXPECT_EQ(allocations([&] { legOperationalSpaceInertia(model, data, 0, rows, lambda); }), 0) << file;
+    IkResult result;
+    EXPECT_EQ(allocations([&] { result = ik.solve(base, target, q_ik); }), 0) << file;
     EXPECT_EQ(result.status, IkStatus::Converged);
     EXPECT_GT(inertia.trace(), 0.0);
   }

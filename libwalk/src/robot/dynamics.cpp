@@ -26,8 +26,8 @@ void massMatrix(const RobotModel& model, RobotData& data, Eigen::Ref<Eigen::Matr
     const Eigen::Matrix3d& R = data.body_pose[b].linear();
     const Eigen::Matrix3d inertia_world = R * body.inertia * R.transpose();
     mass.noalias() += body.mass * data.jacobian.topRows<3>().transpose() * data.jacobian.topRows<3>();
-    mass.noalias() +=
-        data.jacobian.bottomRows<3>().transpose() * inertia_world * data.jacobian.bottomRows<3>();
+    data.rotated_jacobian.noalias() = inertia_world * data.jacobian.bottomRows<3>();
+    mass.noalias() += data.jacobian.bottomRows<3>().transpose() * data.rotated_jacobian;
   }
 }
 

@@ -9,7 +9,8 @@ RobotData::RobotData(const RobotModel& model)
       subtree_mass(model.bodies().size(), 0.0),
       subtree_com(model.bodies().size(), Eigen::Vector3d::Zero()),
       jacobian(6, model.nv()),
-      mass_matrix(model.nv(), model.nv()) {
+      mass_matrix(model.nv(), model.nv()),
+      rotated_jacobian(3, model.nv()) {
   jacobian.setZero();
   mass_matrix.setZero();
 }

@@ -23,6 +23,7 @@ struct RobotData {
   Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< whole-body CoM in world [m]
   Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian;  ///< scratch 6 x nv
   Eigen::MatrixXd mass_matrix;                  ///< scratch nv x nv
+  Eigen::Matrix3Xd rotated_jacobian;            ///< scratch 3 x nv (inertia times angular rows)
   bool com_valid = false;                       ///< com and subtree_* filled for the current FK
 };
 
