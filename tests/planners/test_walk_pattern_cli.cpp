@@ -16,7 +16,11 @@
 namespace {
 
 const std::string kProgram = std::string(WALK_BINARY_DIR) + "/bin/walk-pattern";
-const std::string kScratch = std::string(WALK_BINARY_DIR) + "/test_walk_pattern_cli";
+// One scratch folder per test: ctest runs the tests of this file in parallel processes.
+std::string scratchDir() {
+  return std::string(WALK_BINARY_DIR) + "/test_walk_pattern_cli/" +
+         ::testing::UnitTest::GetInstance()->current_test_info()->name();
+}
 
 struct ProgramRun {
   int status = -1;
@@ -32,8 +36,8 @@ std::string slurp(const std::string& path) {
 }
 
 ProgramRun run(const std::string& args) {
-  std::system(("mkdir -p '" + kScratch + "'").c_str());
-  const std::string out = kScratch + "/stdout.txt", err = kScratch + "/stderr.txt";
+  std::system(("mkdir -p '" + scratchDir() + "'").c_str());
+  const std::string out = scratchDir() + "/stdout.txt", err = scratchDir() + "/stderr.txt";
   const std::string cmd = "'" + kProgram + "' " + args + " >'" + out + "' 2>'" + err + "'";
   const int raw = std::system(cmd.c_str());
   ProgramRun r;
@@ -66,7 +70,7 @@ TEST(WalkPatternCli, DefaultRunPrintsASummary) {
 }
 
 TEST(WalkPatternCli, CsvColumnsAndRows) {
-  const std::string file = kScratch + "/default.csv";
+  const std::string file = scratchDir() + "/default.csv";
   const ProgramRun r = run("--out '" + file + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   std::ifstream f(file);
@@ -118,23 +122,23 @@ TEST(WalkPatternCli, JsonSummary) {
 TEST(WalkPatternCli, DumpPlanRoundTripsAndFilesWork) {
   const ProgramRun r = run("--dump-plan --set com_height=0.75 --set steps[9].yaw=0.1");
   ASSERT_EQ(r.status, 0) << r.err;
-  const std::string file = kScratch + "/dumped.yaml";
+  const std::string file = scratchDir() + "/dumped.yaml";
   std::ofstream(file) << r.out;
   const walk::FootstepPlan plan = walk::loadFootstepPlan(file);
   EXPECT_DOUBLE_EQ(plan.com_height, 0.75);
   EXPECT_DOUBLE_EQ(plan.steps[9].yaw, 0.1);
   // Running the dumped plan file gives the same CSV as the overrides on the built-in plan.
-  ASSERT_EQ(run("'" + file + "' --out '" + kScratch + "/a.csv'").status, 0);
-  ASSERT_EQ(run("--com_height=0.75 --set steps[9].yaw=0.1 --out '" + kScratch + "/b.csv'").status,
+  ASSERT_EQ(run("'" + file + "' --out '" + scratchDir() + "/a.csv'").status, 0);
+  ASSERT_EQ(run("--com_height=0.75 --set steps[9].yaw=0.1 --out '" + scratchDir() + "/b.csv'").status,
             0);
-  EXPECT_EQ(slurp(kScratch + "/a.csv"), slurp(kScratch + "/b.csv"));
+  EXPECT_EQ(slurp(scratchDir() + "/a.csv"), slurp(scratchDir() + "/b.csv"));
   // The shipped default plan file is the built-in default.
   ASSERT_EQ(run(std::string("'") + WALK_SOURCE_DIR + "/planners/plans/default.yaml' --out '" +
-                kScratch + "/c.csv'")
+                scratchDir() + "/c.csv'")
                 .status,
             0);
-  ASSERT_EQ(run("--out '" + kScratch + "/d.csv'").status, 0);
-  EXPECT_EQ(slurp(kScratch + "/c.csv"), slurp(kScratch + "/d.csv"));
+  ASSERT_EQ(run("--out '" + scratchDir() + "/d.csv'").status, 0);
+  EXPECT_EQ(slurp(scratchDir() + "/c.csv"), slurp(scratchDir() + "/d.csv"));
 }
 
 // Errors: non-zero exit, nothing on stdout, one line on stderr that says what is wrong.
@@ -152,18 +156,18 @@ TEST(WalkPatternCli, ErrorsExitNonZeroWithOneMessage) {
   expectFailure("--out", 2, "needs a value");
   expectFailure("a.yaml b.yaml", 2, "more than one plan");
   expectFailure("--set nonsense", 2, "key.path=value");
-  expectFailure("'" + kScratch + "/no-such-plan.yaml'", 1, "no-such-plan.yaml");
+  expectFailure("'" + scratchDir() + "/no-such-plan.yaml'", 1, "no-such-plan.yaml");
   expectFailure("--set timing.single_support=-1", 1, "timing.single_support");
   expectFailure("--set timing.bogus=1", 1, "timing.bogus");
   expectFailure("--set steps[3].foot=right", 1, "steps[3].foot");
   expectFailure("--out /nonexistent-dir/x.csv", 1, "/nonexistent-dir/x.csv");
-  std::ofstream(kScratch + "/broken.yaml") << "com_height: [0.8\n";
-  expectFailure("'" + kScratch + "/broken.yaml'", 1, "broken.yaml");
+  std::ofstream(scratchDir() + "/broken.yaml") << "com_height: [0.8\n";
+  expectFailure("'" + scratchDir() + "/broken.yaml'", 1, "broken.yaml");
 }
 
 // --dynamic-filter adds the multibody ZMP columns and lowers its error (JSON summary).
 TEST(WalkPatternCli, DynamicFilter) {
-  const std::string file = kScratch + "/filtered.csv";
+  const std::string file = scratchDir() + "/filtered.csv";
   const ProgramRun r = run("--dynamic-filter --out '" + file + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   std::ifstream f(file);

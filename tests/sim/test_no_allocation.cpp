@@ -61,7 +61,7 @@ TEST(NoAllocation, SimulationStepAllocatesNothingAfterWarmUp) {
     push.start = 0.5;
     s.pushes = {push};
     walk::sim::Simulation sim(s, std::make_unique<walk::sim::HoldController>());
-    const auto csv = std::filesystem::temp_directory_path() / "walk_sim_no_allocation.csv";
+    const auto csv = std::filesystem::path(WALK_BINARY_DIR) / "walk_sim_no_allocation.csv";
     walk::sim::CsvLog log(csv.string(), sim.robot().jointNames(), sim.robot().feet(), {});
     for (int k = 0; k < 300; ++k) ASSERT_TRUE(sim.step(&log));  // warm-up: contacts settle
     g_allocations = 0;

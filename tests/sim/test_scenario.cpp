@@ -43,7 +43,8 @@ std::string readFile(const std::string& path) {
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("walk_sim_test_" + name);
+  const fs::path p = fs::path(WALK_BINARY_DIR) / "test_sim_scenario" /
+                     ::testing::UnitTest::GetInstance()->current_test_info()->name() / name;
   fs::create_directories(p);
   return p;
 }

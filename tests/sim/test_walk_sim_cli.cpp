@@ -19,7 +19,9 @@ namespace fs = std::filesystem;
 const fs::path kProgram = fs::path(WALK_BINARY_DIR) / "bin" / "walk-sim";
 
 fs::path scratch() {
-  const fs::path p = fs::temp_directory_path() / "walk_sim_cli_test";
+  // One folder per test in this build tree: ctest runs the tests in parallel processes.
+  const fs::path p = fs::path(WALK_BINARY_DIR) / "test_walk_sim_cli" /
+                     ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(p);
   return p;
 }
