@@ -1,7 +1,7 @@
-// walk-pattern: walking pattern of a footstep plan by ZMP preview control.
+// walk-pattern: walking pattern of a footstep plan by ZMP preview control or DCM planning.
 //
-//   walk-pattern [PLAN.yaml] [--out FILE] [--format csv|json] [--dump-plan]
-//                [--set key.path=value]... [--dynamic-filter]
+//   walk-pattern [PLAN.yaml] [--generator preview|dcm] [--out FILE] [--format csv|json]
+//                [--dump-plan] [--set key.path=value]... [--dynamic-filter]
 //
 // Without PLAN.yaml the built-in default plan is used (planners/plans/default.yaml holds the
 // same plan). Every plan parameter can be overridden with --set (e.g. --set
@@ -13,11 +13,13 @@
 // one-line summary goes to stdout (stderr when the output itself goes to stdout). Exit status 0 on
 // success, 1 on a plan or output error, 2 on a command-line error; one message on stderr.
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,18 +28,21 @@
 #include "walk/models/robots.hpp"
 #include "walk/planners/dynamic_filter.hpp"
 #include "walk/planners/footstep_plan.hpp"
+#include "walk/planners/pattern_generator.hpp"
 #include "walk/planners/walking_pattern.hpp"
 
 namespace {
 
 const char* kUsage =
-    "usage: walk-pattern [PLAN.yaml] [--out FILE] [--format csv|json] [--dump-plan]\n"
-    "                    [--set key.path=value]... [--dynamic-filter] [--help]\n"
+    "usage: walk-pattern [PLAN.yaml] [--generator preview|dcm] [--out FILE] [--format csv|json]\n"
+    "                    [--dump-plan] [--set key.path=value]... [--dynamic-filter] [--help]\n"
     "\n"
     "Generates the walking pattern (CoM, ZMP, feet, support phase) of a footstep plan by\n"
-    "ZMP preview control of the cart-table model.\n"
+    "ZMP preview control of the cart-table model (default) or by DCM planning.\n"
     "\n"
     "  PLAN.yaml            footstep plan (default: the built-in plan, 10 steps of 0.2 m)\n"
+    "  --generator NAME     preview (Kajita's preview control, default) or dcm (DCM planner\n"
+    "                       with continuous double support)\n"
     "  --out FILE           write the output to FILE ('-' for stdout)\n"
     "  --format csv|json    CSV of every sample (default) or a JSON summary\n"
     "  --dump-plan          print the plan actually used (after overrides) as YAML and exit\n"
@@ -56,6 +61,7 @@ struct Options {
   std::string plan;
   std::string out;
   std::string format = "csv";
+  std::string generator = "preview";
   bool dump_plan = false;
   bool dynamic_filter = false;
   std::vector<std::string> overrides;
@@ -80,6 +86,10 @@ Options parse(int argc, char** argv, bool& help) {
       o.format = value(i, a);
     } else if (a.rfind("--format=", 0) == 0) {
       o.format = a.substr(9);
+    } else if (a == "--generator") {
+      o.generator = value(i, a);
+    } else if (a.rfind("--generator=", 0) == 0) {
+      o.generator = a.substr(12);
     } else if (a == "--dump-plan") {
       o.dump_plan = true;
     } else if (a == "--dynamic-filter") {
@@ -100,6 +110,15 @@ Options parse(int argc, char** argv, bool& help) {
   }
   if (o.format != "csv" && o.format != "json") {
     throw UsageError{"--format: expected 'csv' or 'json', got '" + o.format + "'"};
+  }
+  const auto& names = walk::patternGeneratorNames();
+  if (std::find(names.begin(), names.end(), o.generator) == names.end()) {
+    std::string known;
+    for (const auto& n : names) known += (known.empty() ? "'" : ", '") + n + "'";
+    throw UsageError{"--generator: expected one of " + known + ", got '" + o.generator + "'"};
+  }
+  if (o.dynamic_filter && o.generator != "preview") {
+    throw UsageError{"--dynamic-filter works with --generator preview only"};
   }
   for (const std::string& s : o.overrides) {
     if (s.find('=') == std::string::npos) {
@@ -198,8 +217,16 @@ std::string jsonString(const std::string& s) {
   return out + "\"";
 }
 
-std::string json(const walk::WalkingPatternGenerator& g, const walk::WalkingPattern& p,
-                 const FilterReport& filter, const std::string& source) {
+/// What the summary reports of the generator that made the pattern.
+struct GeneratorReport {
+  std::string name;
+  double duration = 0.0;
+  const walk::PreviewGains* gains = nullptr;  ///< preview control only
+};
+
+std::string json(const walk::FootstepPlan& plan, const GeneratorReport& g,
+                 const walk::WalkingPattern& p, const FilterReport& filter,
+                 const std::string& source) {
   const walk::ZmpErrorStats e = walk::zmpErrorStats(p);
   const Eigen::Index last = p.size() - 1;
   std::string out = "{\n";
@@ -211,19 +238,22 @@ std::string json(const walk::WalkingPatternGenerator& g, const walk::WalkingPatt
     out += comma ? ",\n" : "\n";
   };
   out += "  \"plan\": " + jsonString(source) + ",\n";
-  field("steps", static_cast<double>(g.plan().steps.size()));
-  field("duration", g.schedule().duration());
+  out += "  \"generator\": " + jsonString(g.name) + ",\n";
+  field("steps", static_cast<double>(plan.steps.size()));
+  field("duration", g.duration);
   field("samples", static_cast<double>(p.size()));
-  field("sample_period", g.plan().sample_period);
-  field("preview_samples", g.plan().previewSamples());
-  out += "  \"gains\": {\"integral\": ";
-  append(out, g.controller().gains().integral);
-  out += ", \"state\": [";
-  for (int i = 0; i < 3; ++i) {
-    if (i) out += ", ";
-    append(out, g.controller().gains().state(i));
+  field("sample_period", plan.sample_period);
+  field("preview_samples", plan.previewSamples());
+  if (g.gains != nullptr) {
+    out += "  \"gains\": {\"integral\": ";
+    append(out, g.gains->integral);
+    out += ", \"state\": [";
+    for (int i = 0; i < 3; ++i) {
+      if (i) out += ", ";
+      append(out, g.gains->state(i));
+    }
+    out += "]},\n";
   }
-  out += "]},\n";
   out += "  \"zmp_error\": {\"max\": ";
   append(out, e.max);
   out += ", \"rms\": ";
@@ -296,16 +326,30 @@ int main(int argc, char** argv) {
       writeOutput(options.out.empty() ? "-" : options.out, yaml);
       return 0;
     }
-    walk::WalkingPatternGenerator generator(plan);
-    generator.generate();
-    walk::WalkingPattern pattern = generator.pattern();
+    // Preview control keeps its own generator type (the dynamic filter and the gains need it);
+    // every other generator comes from the common factory.
+    std::optional<walk::WalkingPatternGenerator> preview;
+    GeneratorReport report{options.generator};
+    walk::WalkingPattern pattern;
+    if (options.generator == "preview") {
+      preview.emplace(plan);
+      preview->generate();
+      pattern = preview->pattern();
+      report.duration = preview->schedule().duration();
+      report.gains = &preview->controller().gains();
+    } else {
+      const auto generator = walk::makePatternGenerator(options.generator, plan);
+      generator->generate();
+      pattern = generator->pattern();
+      report.duration = plan.duration();
+    }
     FilterReport filter;
     std::string filter_text;
     if (options.dynamic_filter) {
       const walk::RobotModel robot = walk::RobotModel::fromUrdfFile(walk::robots::bipedUrdfPath());
       walk::DynamicFilter dynamic(robot, walk::robots::bipedNominalStance(), plan.sample_period);
       const walk::MultibodyZmpStatus status =
-          dynamic.filter(generator, pattern, filter.before, filter.after);
+          dynamic.filter(*preview, pattern, filter.before, filter.after);
       if (!status.ok) {
         throw walk::Error(
             "--dynamic-filter: whole-body IK of " + walk::robots::bipedUrdfPath() +
@@ -331,15 +375,15 @@ int main(int argc, char** argv) {
     if (options.format == "json" && options.out.empty()) options.out = "-";
     if (!options.out.empty()) {
       writeOutput(options.out, options.format == "csv" ? csv(pattern, filter)
-                                                       : json(generator, pattern, filter, source));
+                                                       : json(plan, report, pattern, filter, source));
     }
     const walk::ZmpErrorStats e = walk::zmpErrorStats(pattern);
     std::FILE* summary = options.out == "-" ? stderr : stdout;
     std::fprintf(summary,
-                 "walk-pattern: %s: %zu steps, %.3f s, %ld samples (T = %g s, preview %d samples); "
-                 "cart-table ZMP error max %.3f mm, rms %.3f mm%s%s%s\n",
-                 source.c_str(), plan.steps.size(), generator.schedule().duration(),
-                 static_cast<long>(generator.samples()), plan.sample_period, plan.previewSamples(),
+                 "walk-pattern: %s (%s): %zu steps, %.3f s, %ld samples (T = %g s, preview %d "
+                 "samples); cart-table ZMP error max %.3f mm, rms %.3f mm%s%s%s\n",
+                 source.c_str(), report.name.c_str(), plan.steps.size(), report.duration,
+                 static_cast<long>(pattern.size()), plan.sample_period, plan.previewSamples(),
                  1e3 * e.max, 1e3 * e.rms, filter_text.c_str(),
                  options.out.empty() || options.out == "-" ? "" : "; wrote ",
                  options.out.empty() || options.out == "-" ? "" : options.out.c_str());

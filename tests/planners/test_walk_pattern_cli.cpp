@@ -1,5 +1,8 @@
 // walk-pattern, run as a program: exit codes, messages, CSV columns, JSON summary, dump-plan.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -11,6 +14,7 @@
 #include <vector>
 
 #include "walk/planners/footstep_plan.hpp"
+#include "walk/planners/pattern_generator.hpp"
 #include "walk/planners/walking_pattern.hpp"
 
 namespace {
@@ -105,6 +109,47 @@ TEST(WalkPatternCli, CsvColumnsAndRows) {
   }
   EXPECT_EQ(k, p.size());
   EXPECT_EQ(supports, (std::set<std::string>{"double", "left", "right"}));
+}
+
+// --generator dcm writes the same columns and samples as preview control, from the DCM planner
+// (its CSV reads back to makePatternGenerator("dcm")), and both CoM paths stay within a few
+// centimetres of each other on the default plan.
+TEST(WalkPatternCli, DcmGeneratorSameColumnsCloseCom) {
+  const std::string preview_file = scratchDir() + "/preview.csv", dcm_file = scratchDir() + "/dcm.csv";
+  ASSERT_EQ(run("--out '" + preview_file + "'").status, 0);
+  const ProgramRun r = run("--generator dcm --out '" + dcm_file + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("(dcm)"), std::string::npos) << r.out;
+  const auto generator = walk::makePatternGenerator("dcm", walk::defaultFootstepPlan());
+  generator->generate();
+  const walk::WalkingPattern& p = generator->pattern();
+  std::ifstream fp(preview_file), fd(dcm_file);
+  std::string hp, hd, lp, ld;
+  std::getline(fp, hp);
+  std::getline(fd, hd);
+  EXPECT_EQ(hp, hd);
+  Eigen::Index k = 0;
+  double largest = 0.0;
+  while (std::getline(fp, lp) && std::getline(fd, ld)) {
+    const auto cp = split(lp, ','), cd = split(ld, ',');
+    ASSERT_EQ(cp.size(), cd.size());
+    ASSERT_LT(k, p.size());
+    EXPECT_NEAR(std::stod(cd[1]), p.com_position(0, k), 6e-10);
+    EXPECT_NEAR(std::stod(cd[2]), p.com_position(1, k), 6e-10);
+    largest = std::max(largest, std::hypot(std::stod(cp[1]) - std::stod(cd[1]),
+                                           std::stod(cp[2]) - std::stod(cd[2])));
+    ++k;
+  }
+  EXPECT_EQ(k, p.size());
+  EXPECT_LT(largest, 0.03);
+  EXPECT_GT(largest, 0.0);  // two different generators did run
+}
+
+TEST(WalkPatternCli, UnknownGeneratorIsAUsageError) {
+  const ProgramRun r = run("--generator zmp");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("'dcm'"), std::string::npos) << r.err;
+  EXPECT_EQ(run("--generator dcm --dynamic-filter").status, 2);
 }
 
 TEST(WalkPatternCli, JsonSummary) {
