@@ -16,13 +16,18 @@ using walk::QpStatus;
 // The benchmark problem: n variables, m one-sided inequalities C x <= ub and no bounds
 // (range(2) = 0, the "60 variables and 100 inequalities"), or in addition box bounds on
 // half of the variables and a gradient three times larger (range(2) = 1, "hard": almost n
-// constraints active). Two slightly different copies (gradient and bounds perturbed) so that a
-// warm start re-solves a perturbed problem, as in a control loop.
+// constraints active). Two slightly different copies so that a warm start re-solves a perturbed
+// problem, as in a control loop. What differs between the copies (`perturb`):
+//   0: g (1e-2 N(0,1) per entry) and ub (1e-3 N(0,1) per row); H and C bit-identical: the MPC /
+//      force-distribution case, served by the hot start (kept factorisation of the active set);
+//   1: as 0, and every entry of C by 1e-6 N(0,1): the warm start re-adds the previous active set
+//      to a fresh factorisation (H's factor still re-used);
+//   2: as 1, and H by 1e-6 N(0,1) (kept symmetric, positive definite): H refactorised as well.
 struct Pair {
   walk::test::RandomQp a, b;
 };
 
-Pair makePair(int n, int m, unsigned seed, bool hard) {
+Pair makePair(int n, int m, unsigned seed, bool hard, int perturb = 0) {
   walk::test::RandomQpOptions o;
   o.only_upper = true;
   o.bound_fraction = hard ? 0.5 : 0.0;
@@ -33,6 +38,14 @@ Pair makePair(int n, int m, unsigned seed, bool hard) {
   std::normal_distribution<double> N(0.0, 1.0);
   for (int i = 0; i < n; ++i) p.b.g[i] += 1e-2 * N(rng);
   for (int j = 0; j < m; ++j) p.b.ub[j] += 1e-3 * N(rng);
+  if (perturb >= 1) {
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < n; ++i) p.b.C(j, i) += 1e-6 * N(rng);
+  }
+  if (perturb >= 2) {
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k <= i; ++k) p.b.H(i, k) = p.b.H(k, i) = p.b.H(k, i) + 1e-6 * N(rng);
+  }
   return p;
 }
 
@@ -40,6 +53,7 @@ void counters(benchmark::State& state, const QpResult& r, int n, int m) {
   state.counters["n"] = n;
   state.counters["m"] = m;
   state.counters["qp_iterations"] = r.iterations;
+  state.counters["hot_started"] = r.hot_started;
   state.counters["active"] = static_cast<double>((r.active_constraints.array() != 0).count() +
                                                  (r.active_bounds.array() != 0).count());
 }
@@ -63,7 +77,7 @@ void BM_ActiveSetCold(benchmark::State& state) {
 
 void BM_ActiveSetWarm(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
-  const Pair p = makePair(n, m, 42, state.range(2) != 0);
+  const Pair p = makePair(n, m, 42, state.range(2) != 0, static_cast<int>(state.range(3)));
   walk::ActiveSetQpSolver solver(n, m);
   QpResult r;
   if (solver.solve(p.a.ref(), r) != QpStatus::Optimal) state.SkipWithError("not optimal");
@@ -100,9 +114,13 @@ BENCHMARK(BM_ActiveSetCold)
     ->Args({60, 100, 0, 0})->Args({60, 100, 0, 1})->Args({60, 100, 1, 0})->Args({60, 100, 1, 1})
     ->Args({12, 20, 0, 1})->Args({30, 60, 0, 1})->Args({150, 300, 0, 1})
     ->Unit(benchmark::kMicrosecond);
+// Warm: {n, m, hard, perturb} (perturb: what differs between the two alternating problems,
+// see makePair; 0 = g and ub only, the hot-start case).
 BENCHMARK(BM_ActiveSetWarm)
-    ->ArgNames({"n", "m", "hard"})
-    ->Args({60, 100, 0})->Args({60, 100, 1})->Args({12, 20, 0})->Args({30, 60, 0})->Args({150, 300, 0})
+    ->ArgNames({"n", "m", "hard", "perturb"})
+    ->Args({60, 100, 0, 0})->Args({60, 100, 1, 0})->Args({12, 20, 0, 0})->Args({30, 60, 0, 0})
+    ->Args({150, 300, 0, 0})
+    ->Args({60, 100, 0, 1})->Args({60, 100, 1, 1})->Args({60, 100, 0, 2})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Ipopt)
     ->ArgNames({"n", "m", "hard"})

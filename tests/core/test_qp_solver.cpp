@@ -409,6 +409,137 @@ TEST(QpSolver, WarmStartAfterSizeChangeIsCold) {
   expectKkt(b.ref(), r2, "size change");
 }
 
+TEST(QpSolver, HotStartAfterGradientAndBoundPerturbationEqualsColdSolve) {
+  // H and C unchanged, g and every finite bound perturbed (equalities stay equalities): the
+  // solver restarts from the kept factorisation of the previous active set. Each solution must
+  // equal a cold solve by a solver that never re-uses anything, on every random family.
+  QpSettings no_reuse;
+  no_reuse.reuse_factorization = false;
+  const test::RandomQpOptions families[] = {
+      {},                                                  // mixed rows, equalities, bounds
+      {.only_upper = true, .gradient_scale = 1.0},         // benchmark family
+      {.bound_fraction = 0.5, .only_upper = true},         // benchmark "hard" family
+      {.equality_fraction = 0.2, .bound_fraction = 1.0},   // many equalities, all bounded
+  };
+  std::mt19937 rng(11);
+  std::normal_distribution<double> N(0.0, 1.0);
+  int hot_solves = 0, total = 0;
+  for (int f = 0; f < 4; ++f) {
+    for (unsigned seed = 1; seed <= 8; ++seed) {
+      const int n = 8 + static_cast<int>(seed) * 7;
+      const int m = (f == 1 || f == 2) ? (5 * n) / 3 : 2 * n;
+      auto q = test::makeRandomQp(n, m, 100 * f + seed, families[f]);
+      ActiveSetQpSolver hot(n, m);
+      QpResult rh, rc;
+      ASSERT_EQ(hot.solve(q.ref(), rh), QpStatus::Optimal);
+      EXPECT_FALSE(rh.hot_started);
+      bool previous_optimal = true;
+      for (int step = 0; step < 6; ++step) {
+        const double scale = step < 3 ? 1e-3 : 3e-2;  // small, then large enough to change the set
+        for (int i = 0; i < n; ++i) q.g[i] += scale * 10.0 * N(rng);
+        for (int j = 0; j < m; ++j) {
+          const double dl = scale * N(rng);
+          const double du = q.lb[j] == q.ub[j] ? dl : scale * N(rng);
+          if (q.lb[j] != q.ub[j] && q.ub[j] + du <= q.lb[j] + dl) continue;
+          q.lb[j] += dl;
+          q.ub[j] += du;
+        }
+        for (int i = 0; i < n; ++i) {
+          const double dl = scale * N(rng), du = scale * N(rng);
+          if (q.ux[i] + du <= q.lx[i] + dl) continue;
+          q.lx[i] += dl;
+          q.ux[i] += du;
+        }
+        const std::string what = "family " + std::to_string(f) + " seed " +
+                                 std::to_string(seed) + " step " + std::to_string(step);
+        const QpStatus sc = ActiveSetQpSolver(n, m, no_reuse).solve(q.ref(), rc);
+        const QpStatus sh = hot.solve(q.ref(), rh, true);
+        ASSERT_EQ(sh, sc) << what;
+        // A restart needs the factors of an optimal previous solve.
+        EXPECT_EQ(rh.hot_started, previous_optimal) << what;
+        previous_optimal = sh == QpStatus::Optimal;
+        if (sc != QpStatus::Optimal) continue;
+        ++total;
+        hot_solves += rh.hot_started;
+        EXPECT_LE((rh.x - rc.x).cwiseAbs().maxCoeff(), 1e-9) << what;
+        EXPECT_LE((rh.y_constraints - rc.y_constraints).cwiseAbs().maxCoeff(), 1e-7) << what;
+        EXPECT_LE((rh.y_bounds - rc.y_bounds).cwiseAbs().maxCoeff(), 1e-7) << what;
+        EXPECT_LE(relativeGap(rh.objective, rc.objective), 1e-12) << what;
+        expectKkt(q.ref(), rh, "hot " + what);
+      }
+    }
+  }
+  // Almost every re-solve is optimal, and restarted from the kept factorisation.
+  EXPECT_GT(total, 150);
+  EXPECT_GE(hot_solves, total - 8);
+}
+
+TEST(QpSolver, HotStartFallsBackWhenHessianConstraintsOrEqualitiesChange) {
+  // Each change below invalidates the kept factorisation; the warm solve must notice it (no hot
+  // start), and still equal a cold solve.
+  QpSettings no_reuse;
+  no_reuse.reuse_factorization = false;
+  const int n = 30, m = 60;
+  const auto base = test::makeRandomQp(n, m, 21, {.equality_fraction = 0.1});
+  QpResult rh, rc;
+  auto expectCold = [&](const test::RandomQp& q, const std::string& what) {
+    ASSERT_EQ(ActiveSetQpSolver(n, m, no_reuse).solve(q.ref(), rc), QpStatus::Optimal) << what;
+    EXPECT_LE((rh.x - rc.x).cwiseAbs().maxCoeff(), 1e-9) << what;
+    expectKkt(q.ref(), rh, what);
+  };
+  // Index of an active inequality row and of an equality row of the base solution.
+  ActiveSetQpSolver probe(n, m);
+  ASSERT_EQ(probe.solve(base.ref(), rh), QpStatus::Optimal);
+  int active_row = -1, equality_row = -1;
+  for (int j = 0; j < m; ++j) {
+    if (active_row < 0 && (rh.active_constraints[j] == qp_active::kLower ||
+                           rh.active_constraints[j] == qp_active::kUpper))
+      active_row = j;
+    if (equality_row < 0 && base.lb[j] == base.ub[j]) equality_row = j;
+  }
+  ASSERT_GE(active_row, 0);
+  ASSERT_GE(equality_row, 0);
+
+  for (int change = 0; change < 5; ++change) {
+    ActiveSetQpSolver hot(n, m);
+    ASSERT_EQ(hot.solve(base.ref(), rh), QpStatus::Optimal);
+    auto q = base;
+    std::string what;
+    bool expect_hot = false;
+    switch (change) {
+      case 0:  // one entry of H (kept symmetric)
+        q.H(2, 5) = q.H(5, 2) = q.H(5, 2) + 1e-3;
+        what = "H changed";
+        break;
+      case 1:  // one coefficient of an active row of C
+        q.C(active_row, 0) += 1e-3;
+        what = "active row of C changed";
+        break;
+      case 2:  // an equality becomes a two-sided inequality
+        q.ub[equality_row] += 0.05;
+        what = "equality became an inequality";
+        break;
+      case 3:  // an inactive-side-only change: the active row loses its active bound
+        q.lb[active_row] = -kInf;
+        q.ub[active_row] = kInf;
+        what = "active row unbounded (hot start drops it)";
+        expect_hot = true;
+        break;
+      default:  // only the gradient: the hot start itself
+        q.g *= 1.01;
+        what = "gradient only";
+        expect_hot = true;
+        break;
+    }
+    ASSERT_EQ(hot.solve(q.ref(), rh, true), QpStatus::Optimal) << what;
+    EXPECT_EQ(rh.hot_started, expect_hot) << what;
+    expectCold(q, what);
+    // Back to the base problem: again a valid restart (or fallback) with the cold answer.
+    ASSERT_EQ(hot.solve(base.ref(), rh, true), QpStatus::Optimal) << what;
+    expectCold(base, what + ", then base");
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Ill-posed input.
 

@@ -52,7 +52,8 @@ struct ActiveSetQpSolver::Workspace {
         prev_sign(nmax),
         hh(nmax),
         H_cached(nmax, nmax),
-        J_cached(nmax, nmax) {}
+        J_cached(nmax, nmax),
+        C_cached(mmax, nmax) {}
 
   Eigen::MatrixXd L;  // (nmax x nmax) Cholesky factor of H, lower triangle
   Eigen::MatrixXd J;  // (nmax x nmax) L^-T Q: first q columns span the active normals
@@ -86,11 +87,27 @@ struct ActiveSetQpSolver::Workspace {
   Eigen::MatrixXd H_cached;  // (nmax x nmax) H of the last factorisation
   Eigen::MatrixXd J_cached;  // (nmax x nmax) its L^-T
   int cached_n = -1;         // size of the cached factorisation, -1 for none
+  // C of the last row analysis (row_scale, row_nnz, row_index, row_value), kept only with
+  // reuse_factorization; its size (cached_cm x cached_cn), -1 for none.
+  Eigen::MatrixXd C_cached;  // (mmax x nmax)
+  int cached_cm = -1;
+  int cached_cn = -1;
+  // Hot start: after an optimal (or iteration-limited) solve, J, R and active_id / active_sign /
+  // active_eq (first hot_q entries) still hold the factorisation J' N = [R; 0] of the final
+  // active set, equalities included. It depends only on H and the active rows of C, so a solve
+  // with bit-identical H and C restarts from it. hot_count counts consecutive hot starts (the
+  // factors are rebuilt from J_cached every kHotRefresh solves to bound rounding drift).
+  bool hot_valid = false;
+  int hot_q = 0;
+  int hot_equalities = 0;
+  int hot_count = 0;
 };
 
 namespace {
 
 constexpr int kRedundantEquality = 3;
+// Consecutive hot starts before the factors are rebuilt from the factor of H.
+constexpr int kHotRefresh = 64;
 
 /// One solve's view of the data and the workspace; all members are references or scalars.
 class GoldfarbIdnani {
@@ -113,13 +130,23 @@ class GoldfarbIdnani {
   }
   bool finite(double v) const { return std::abs(v) < s_.infinity; }
 
-  bool factorize();
+  // J = L^-T; with h_same (H bit-identical to the cached one) copied from the cache.
+  bool factorize(bool h_same);
+  // Row norms and sparse-row structure of C (cached with C when reuse_factorization is set).
+  void analyseRows();
+  // Hot start possible: previous factors valid, same sizes, H and C unchanged, same equalities.
+  bool hotStartPossible(bool h_same, bool c_same) const;
   // d = J' (a n_id), and with steps z = J2 d2, r = R^-1 d1; returns |d2|^2, sets dependent_.
   double directions(int id, int a, bool steps = true);
-  void addToActiveSet(int id, int a, bool equality);
+  // Append constraint id (side a) to the active set and update J, R. z_current: w_.z holds
+  // J2 d2 from the last directions(id, a) call (reused by the Householder update).
+  void addToActiveSet(int id, int a, bool equality, bool z_current);
   void dropFromActiveSet(int k);
   // Solution of the equality-constrained problem on the active set; u from the same.
   void refineOnActiveSet();
+  // Drop the inequality with the most negative multiplier and re-solve on the active set until
+  // every inequality multiplier is >= 0 (a dual-feasible start for the main loop).
+  void dropNegativeMultipliers();
   // One step of iterative refinement of the equality-constrained problem on the active set:
   // residuals r1 = H x + g - N u, r2 = N'x - b_A computed from the data, correction from the
   // same factors. Recovers accuracy lost to an ill-conditioned H.
@@ -149,12 +176,13 @@ class GoldfarbIdnani {
   int iterations_ = 0;           // all active-set changes, reported
   int inequality_changes_ = 0;   // changes in the main loop, limited by max_iterations
   bool dependent_ = false;
+  bool redundant_ = false;       // an equality was skipped as redundant
+  bool hot_ = false;             // this solve restarted from the kept factorisation
 };
 
-bool GoldfarbIdnani::factorize() {
+bool GoldfarbIdnani::factorize(bool h_same) {
   // Re-use the factor of the previous solve if H is bit-identical (the control-loop case).
-  if (s_.reuse_factorization && w_.cached_n == n_ &&
-      (w_.H_cached.topLeftCorner(n_, n_).array() == p_.H.array()).all()) {
+  if (h_same) {
     w_.J.topLeftCorner(n_, n_) = w_.J_cached.topLeftCorner(n_, n_);
     return true;
   }
@@ -187,6 +215,57 @@ bool GoldfarbIdnani::factorize() {
     w_.H_cached.topLeftCorner(n_, n_) = p_.H;
     w_.J_cached.topLeftCorner(n_, n_) = w_.J.topLeftCorner(n_, n_);
     w_.cached_n = n_;
+  }
+  return true;
+}
+
+void GoldfarbIdnani::analyseRows() {
+  // One pass down the (contiguous) columns of C.
+  w_.row_nnz.head(m_).setZero();
+  w_.row_scale.head(m_).setZero();
+  for (int i = 0; i < n_; ++i) {
+    const auto col = p_.C.col(i);
+    for (int j = 0; j < m_; ++j) {
+      const double c = col[j];
+      if (c == 0.0) continue;
+      w_.row_scale[j] += c * c;
+      const int k = w_.row_nnz[j]++;
+      if (k < kSparseRow) {
+        w_.row_index[j * kSparseRow + k] = i;
+        w_.row_value[j * kSparseRow + k] = c;
+      }
+    }
+  }
+  bool all_sparse = true;
+  for (int j = 0; j < m_; ++j) {
+    if (w_.row_nnz[j] > kSparseRow) {
+      w_.row_nnz[j] = -1;
+      all_sparse = false;
+    }
+    const double sq = w_.row_scale[j];
+    w_.row_scale[j] = sq > 0.0 ? 1.0 / std::sqrt(sq) : 0.0;
+  }
+  w_.all_rows_sparse = all_sparse;
+  if (s_.reuse_factorization) {
+    w_.C_cached.topLeftCorner(m_, n_) = p_.C;
+    w_.cached_cm = m_;
+    w_.cached_cn = n_;
+  }
+}
+
+bool GoldfarbIdnani::hotStartPossible(bool h_same, bool c_same) const {
+  if (!h_same || !c_same || !w_.hot_valid || w_.prev_n != n_ || w_.prev_m != m_) return false;
+  if (w_.hot_count >= kHotRefresh || w_.hot_q > n_) return false;
+  // The equalities (lb = ub) must be those of the kept active set.
+  int equalities = 0;
+  for (int j = 0; j < m_; ++j) equalities += p_.lb[j] == p_.ub[j];
+  for (int i = 0; i < n_; ++i) equalities += p_.lx[i] == p_.ux[i];
+  if (equalities != w_.hot_equalities) return false;
+  for (int k = 0; k < w_.hot_q; ++k) {
+    if (!w_.active_eq[k]) continue;
+    const int id = w_.active_id[k];
+    const bool eq = id < m_ ? p_.lb[id] == p_.ub[id] : p_.lx[id - m_] == p_.ux[id - m_];
+    if (!eq) return false;
   }
   return true;
 }
@@ -230,7 +309,7 @@ double GoldfarbIdnani::directions(int id, int a, bool steps) {
   return d2;
 }
 
-void GoldfarbIdnani::addToActiveSet(int id, int a, bool equality) {
+void GoldfarbIdnani::addToActiveSet(int id, int a, bool equality, bool z_current) {
   // Map d(q..n-1) onto its first entry with one Householder reflection P = I - tau v v'
   // applied to the columns q..n-1 of J (J2 <- J2 P), so that J' n_new = [R_col; 0]; columns
   // 0..q-1 of J are unchanged. P d2 = beta e_1 with beta = -sign(d_q) |d2|.
@@ -244,7 +323,13 @@ void GoldfarbIdnani::addToActiveSet(int id, int a, bool equality) {
     if (vtv > 0.0) {
       auto J2 = w_.J.block(0, q_, n_, nf);
       auto tmp = w_.hh.head(n_);
-      tmp.noalias() = J2 * v;
+      // J2 v = J2 d2 - beta J2 e_1 = z - beta J(:, q) when z = J2 d2 is current (saves a
+      // product with J2).
+      if (z_current) {
+        tmp = w_.z.head(n_) - beta * w_.J.col(q_).head(n_);
+      } else {
+        tmp.noalias() = J2 * v;
+      }
       J2.noalias() -= (2.0 / vtv) * tmp * v.transpose();
     }
     w_.d[q_] = beta;
@@ -316,6 +401,23 @@ void GoldfarbIdnani::refineOnActiveSet() {
   }
 }
 
+void GoldfarbIdnani::dropNegativeMultipliers() {
+  for (;;) {
+    int worst = -1;
+    double umin = 0.0;
+    for (int k = 0; k < q_; ++k) {
+      if (!w_.active_eq[k] && w_.u[k] < umin) {
+        umin = w_.u[k];
+        worst = k;
+      }
+    }
+    if (worst < 0) return;
+    dropFromActiveSet(worst);
+    ++iterations_;
+    refineOnActiveSet();
+  }
+}
+
 void GoldfarbIdnani::iterativeRefinement() {
   auto J = w_.J.topLeftCorner(n_, n_);
   auto x = w_.x.head(n_);
@@ -358,97 +460,89 @@ QpStatus GoldfarbIdnani::run(QpResult& result, bool warm_start) {
   auto& state = w_.state;
   const double tol = s_.tolerance;
 
-  if (!factorize()) {
+  const bool h_same = s_.reuse_factorization && w_.cached_n == n_ &&
+                      (w_.H_cached.topLeftCorner(n_, n_).array() == p_.H.array()).all();
+  const bool c_same = s_.reuse_factorization && w_.cached_cm == m_ && w_.cached_cn == n_ &&
+                      (m_ == 0 || (w_.C_cached.topLeftCorner(m_, n_).array() == p_.C.array()).all());
+  const bool hot = warm_start && hotStartPossible(h_same, c_same);
+  hot_ = hot;
+  w_.hot_valid = false;
+  w_.hot_count = hot ? w_.hot_count + 1 : 0;
+  if (!hot && !factorize(h_same)) {
     x.setZero();
     q_ = 0;
     finish(result, QpStatus::NotConvex);
     return QpStatus::NotConvex;
   }
-  // Row norms and sparse-row structure of C in one pass down its (contiguous) columns.
-  w_.row_nnz.head(m_).setZero();
-  w_.row_scale.head(m_).setZero();
-  for (int i = 0; i < n_; ++i) {
-    const auto col = p_.C.col(i);
-    for (int j = 0; j < m_; ++j) {
-      const double c = col[j];
-      if (c == 0.0) continue;
-      w_.row_scale[j] += c * c;
-      const int k = w_.row_nnz[j]++;
-      if (k < kSparseRow) {
-        w_.row_index[j * kSparseRow + k] = i;
-        w_.row_value[j * kSparseRow + k] = c;
-      }
-    }
-  }
-  bool all_sparse = true;
-  for (int j = 0; j < m_; ++j) {
-    if (w_.row_nnz[j] > kSparseRow) {
-      w_.row_nnz[j] = -1;
-      all_sparse = false;
-    }
-    const double sq = w_.row_scale[j];
-    w_.row_scale[j] = sq > 0.0 ? 1.0 / std::sqrt(sq) : 0.0;
-  }
-  w_.all_rows_sparse = all_sparse;
+  if (!c_same) analyseRows();
   state.head(m_ + n_).setZero();
 
-  // Unconstrained minimum x = -J J' g.
-  w_.y.head(n_).noalias() = w_.J.topLeftCorner(n_, n_).transpose() * p_.g;
-  x.noalias() = -w_.J.topLeftCorner(n_, n_) * w_.y.head(n_);
-
-  // Equalities first: full steps onto each, keeping stationarity H x + g = N u.
-  for (int id = 0; id < m_ + n_; ++id) {
-    const double lo = id < m_ ? p_.lb[id] : p_.lx[id - m_];
-    const double hi = id < m_ ? p_.ub[id] : p_.ux[id - m_];
-    if (!(lo == hi)) continue;
-    const double d2 = directions(id, +1);
-    const double resid = rhs(id, +1) - rowValue(id, +1);
-    ++iterations_;
-    if (dependent_) {
-      if (std::abs(resid) <= tol) {
-        state[id] = kRedundantEquality;
-        continue;
+  if (hot) {
+    // Hot start: the kept factorisation of the previous final active set; x and u of the
+    // equality-constrained problem on it for the new g and bounds (O(n^2)); sides whose bound
+    // became infinite and then inequalities with a negative multiplier dropped (Givens update
+    // of the factors) until dual feasible, as in the warm start below.
+    q_ = w_.hot_q;
+    for (int k = 0; k < q_; ++k) {
+      const int a = w_.active_sign[k];
+      state[w_.active_id[k]] =
+          w_.active_eq[k] ? qp_active::kEquality : (a > 0 ? qp_active::kLower : qp_active::kUpper);
+    }
+    for (int k = q_ - 1; k >= 0; --k) {
+      if (!w_.active_eq[k] && !finite(rhs(w_.active_id[k], w_.active_sign[k]))) {
+        dropFromActiveSet(k);
+        ++iterations_;
       }
-      finish(result, QpStatus::Infeasible);
-      return QpStatus::Infeasible;
     }
-    const double t = resid / d2;
-    x.noalias() += t * z;
-    if (q_ > 0) w_.u.head(q_).noalias() -= t * w_.r.head(q_);
-    w_.u[q_] = t;
-    addToActiveSet(id, +1, true);
-  }
+    refineOnActiveSet();
+    dropNegativeMultipliers();
+  } else {
+    // Unconstrained minimum x = -J J' g.
+    w_.y.head(n_).noalias() = w_.J.topLeftCorner(n_, n_).transpose() * p_.g;
+    x.noalias() = -w_.J.topLeftCorner(n_, n_) * w_.y.head(n_);
 
-  // Warm start: the previous inequality active set taken as equalities (added to the
-  // factorisation only; x and u then follow from the equality-constrained problem on the
-  // active set), then constraints with a negative multiplier dropped until dual feasible.
-  if (warm_start && w_.prev_n == n_ && w_.prev_m == m_) {
-    int added = 0;
-    for (int k = 0; k < w_.prev_q && q_ < n_; ++k) {
-      const int id = w_.prev_id[k];
-      const int a = w_.prev_sign[k];
-      if (state[id] != qp_active::kInactive) continue;
-      if (!finite(rhs(id, a))) continue;
-      directions(id, a, false);
-      if (dependent_) continue;
-      addToActiveSet(id, a, false);
+    // Equalities first: full steps onto each, keeping stationarity H x + g = N u.
+    for (int id = 0; id < m_ + n_; ++id) {
+      const double lo = id < m_ ? p_.lb[id] : p_.lx[id - m_];
+      const double hi = id < m_ ? p_.ub[id] : p_.ux[id - m_];
+      if (!(lo == hi)) continue;
+      const double d2 = directions(id, +1);
+      const double resid = rhs(id, +1) - rowValue(id, +1);
       ++iterations_;
-      ++added;
-    }
-    if (added > 0) refineOnActiveSet();
-    for (;;) {
-      int worst = -1;
-      double umin = 0.0;
-      for (int k = 0; k < q_; ++k) {
-        if (!w_.active_eq[k] && w_.u[k] < umin) {
-          umin = w_.u[k];
-          worst = k;
+      if (dependent_) {
+        if (std::abs(resid) <= tol) {
+          state[id] = kRedundantEquality;
+          redundant_ = true;
+          continue;
         }
+        finish(result, QpStatus::Infeasible);
+        return QpStatus::Infeasible;
       }
-      if (worst < 0) break;
-      dropFromActiveSet(worst);
-      ++iterations_;
-      refineOnActiveSet();
+      const double t = resid / d2;
+      x.noalias() += t * z;
+      if (q_ > 0) w_.u.head(q_).noalias() -= t * w_.r.head(q_);
+      w_.u[q_] = t;
+      addToActiveSet(id, +1, true, true);
+    }
+
+    // Warm start: the previous inequality active set taken as equalities (added to the
+    // factorisation only; x and u then follow from the equality-constrained problem on the
+    // active set), then constraints with a negative multiplier dropped until dual feasible.
+    if (warm_start && w_.prev_n == n_ && w_.prev_m == m_) {
+      int added = 0;
+      for (int k = 0; k < w_.prev_q && q_ < n_; ++k) {
+        const int id = w_.prev_id[k];
+        const int a = w_.prev_sign[k];
+        if (state[id] != qp_active::kInactive) continue;
+        if (!finite(rhs(id, a))) continue;
+        directions(id, a, false);
+        if (dependent_) continue;
+        addToActiveSet(id, a, false, false);
+        ++iterations_;
+        ++added;
+      }
+      if (added > 0) refineOnActiveSet();
+      dropNegativeMultipliers();
     }
   }
 
@@ -534,7 +628,7 @@ QpStatus GoldfarbIdnani::run(QpResult& result, bool warm_start) {
       u_p += t;
       if (t2 <= t1) {
         w_.u[q_] = u_p;
-        addToActiveSet(p, pa, false);
+        addToActiveSet(p, pa, false, true);
         break;
       }
       dropFromActiveSet(k_drop);
@@ -552,6 +646,7 @@ void GoldfarbIdnani::finish(QpResult& result, QpStatus status) {
   if (!x.allFinite()) x.setZero();
   result.status = status;
   result.iterations = iterations_;
+  result.hot_started = hot_;
   if (result.x.size() != n_) result.x.resize(n_);
   if (result.y_bounds.size() != n_) result.y_bounds.resize(n_);
   if (result.active_bounds.size() != n_) result.active_bounds.resize(n_);
@@ -619,8 +714,12 @@ void GoldfarbIdnani::finish(QpResult& result, QpStatus status) {
     w_.prev_q = count;
     w_.prev_n = n_;
     w_.prev_m = m_;
+    w_.hot_valid = !redundant_ && s_.reuse_factorization;
+    w_.hot_q = q_;
+    w_.hot_equalities = q_ - count;
   } else {
     w_.prev_q = 0;
+    w_.hot_valid = false;
   }
 }
 
@@ -670,6 +769,7 @@ QpStatus ActiveSetQpSolver::solve(const QpProblemRef& problem, QpResult& result,
     result.iterations = 0;
     if (result.x.size() == problem.g.size()) result.x.setZero();
     ws_->prev_q = 0;
+    ws_->hot_valid = false;
     return QpStatus::InvalidInput;
   }
   GoldfarbIdnani gi(problem, settings_, *ws_);

@@ -44,6 +44,9 @@ struct QpResult {
   Eigen::VectorXd y_bounds;     ///< multipliers of lx <= x <= ux (n), same sign convention
   double objective = 0.0;       ///< 1/2 x'Hx + g'x at x
   int iterations = 0;
+  /// Active-set backend: true if this solve restarted from the factorisation kept from the
+  /// previous solve (hot start: warm_start with bit-identical H and C, see ActiveSetQpSolver).
+  bool hot_started = false;
   double kkt_residual = 0.0;    ///< max-norm of H x + g + C' y_c + y_b (stationarity)
   double primal_residual = 0.0; ///< max constraint and bound violation
   /// Active set at the solution, per row of C (m): 0 inactive, -1 lower side, +1 upper side,

@@ -45,7 +45,8 @@ struct QpSettings {
   double infinity = 1e20;
   /// Active-set backend: keep H and its factor J = L^-T from the last solve and skip the
   /// O(n^3) factorisation when the next H is bit-identical (costs 2 n^2 memory and an n^2
-  /// comparison per solve).
+  /// comparison per solve); likewise keep C (m n memory, an m n comparison) and its row
+  /// analysis. Required for the hot start (see ActiveSetQpSolver).
   bool reuse_factorization = true;
 };
 
@@ -88,12 +89,25 @@ class QpSolver {
 /// normal dependent on the active ones) proves infeasibility. Linearly dependent equalities are
 /// skipped if consistent (else infeasible). The final point and multipliers are recomputed from
 /// the active set with one step of iterative refinement. Rows of C with at most 4 nonzeros
-/// (friction pyramids) are handled as sparse rows. Warm start: the previous active set is put
-/// into the factorisation, the equality-constrained point computed, and constraints with
-/// negative multipliers dropped before the dual iterations resume.
+/// (friction pyramids) are handled as sparse rows.
+///
+/// Warm start (solve(..., warm_start = true)), two forms:
+/// - Hot start, when QpSettings::reuse_factorization is set, the previous solve (same n, m)
+///   ended optimal or at the iteration limit, H and C are bit-identical to it and the rows /
+///   bounds with lb = ub are the same: the factors J, R of the previous final active set depend
+///   only on H and the active rows, so they are kept. The point and multipliers of the
+///   equality-constrained problem on that set are recomputed for the new g and bounds (O(n^2)),
+///   sides whose bound became infinite and inequalities with a negative multiplier are dropped
+///   (Givens update, then re-solve), and the dual iterations resume. The MPC / force
+///   distribution case (only g and bounds change). Every 64th consecutive hot start is replaced
+///   by the form below to bound rounding drift in the updated factors. QpResult::hot_started.
+/// - Otherwise the previous active set is added to a fresh factorisation (O(n^2) per
+///   constraint), the equality-constrained point computed, and constraints with negative
+///   multipliers dropped before the dual iterations resume.
 /// Cost per solve: one Cholesky factorisation (n^3/3) and one triangular inverse (n^3/6), skipped
 /// when H is bit-identical to the previous solve's (QpSettings::reuse_factorization), then
-/// O(n^2 + m n) per active-set change. All workspace is allocated in the constructor.
+/// O(n^2 + m n) per active-set change; the row analysis of C (norms, sparse rows) is skipped as
+/// well when C is bit-identical. All workspace is allocated in the constructor.
 class ActiveSetQpSolver final : public QpSolver {
  public:
   /// Workspace for problems with at most max_variables variables and max_constraints rows of C.
