@@ -114,15 +114,23 @@ TEST(QpNoAllocation, ActiveSetSolveColdWarmInfeasibleNotConvex) {
   infeasible.ub[1] = -1.0;
   auto nonconvex = mid;
   nonconvex.H(0, 0) = -1.0;
+  // Same H and C as mid, other g and bounds: the warm solve after mid is a hot start.
+  auto mid_moved = mid;
+  mid_moved.g *= 1.05;
+  mid_moved.ub.array() += 1e-3;
+  mid_moved.lb.array() += 1e-3;
   // One result object per problem size, sized by a first solve.
   QpResult r_big, r_mid;
   ASSERT_EQ(as.solve(big.ref(), r_big), QpStatus::Optimal);
   ASSERT_EQ(as.solve(mid.ref(), r_mid), QpStatus::Optimal);
-  QpStatus s1{}, s2{}, s3{}, s4{}, s5{};
+  QpStatus s1{}, s2{}, s3{}, s4{}, s5{}, s6{};
+  bool hot = false;
   const long n = allocationsDuring([&] {
     s1 = as.solve(big.ref(), r_big);
     s2 = as.solve(mid.ref(), r_mid);
     s3 = as.solve(mid.ref(), r_mid, true);
+    s6 = as.solve(mid_moved.ref(), r_mid, true);
+    hot = r_mid.hot_started;
     s4 = as.solve(infeasible.ref(), r_mid);
     s5 = as.solve(nonconvex.ref(), r_mid);
   });
@@ -130,6 +138,8 @@ TEST(QpNoAllocation, ActiveSetSolveColdWarmInfeasibleNotConvex) {
   EXPECT_EQ(s1, QpStatus::Optimal);
   EXPECT_EQ(s2, QpStatus::Optimal);
   EXPECT_EQ(s3, QpStatus::Optimal);
+  EXPECT_EQ(s6, QpStatus::Optimal);
+  EXPECT_TRUE(hot);
   EXPECT_EQ(s4, QpStatus::Infeasible);
   EXPECT_EQ(s5, QpStatus::NotConvex);
 }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include <Eigen/Cholesky>
@@ -115,7 +116,8 @@ class GoldfarbIdnani {
   GoldfarbIdnani(const QpProblemRef& p, const QpSettings& s, ActiveSetQpSolver::Workspace& w)
       : p_(p), s_(s), w_(w), n_(static_cast<int>(p.g.size())), m_(static_cast<int>(p.C.rows())) {}
 
-  QpStatus run(QpResult& result, bool warm_start);
+  // h_same, c_same: H and C bit-identical to the cached ones (see sameAsCache).
+  QpStatus run(QpResult& result, bool warm_start, bool h_same, bool c_same);
 
  private:
   // Bound of side a (+1 lower, -1 upper) of constraint id, in the ">=" form: a * bound.
@@ -454,16 +456,12 @@ void GoldfarbIdnani::iterativeRefinement() {
   }
 }
 
-QpStatus GoldfarbIdnani::run(QpResult& result, bool warm_start) {
+QpStatus GoldfarbIdnani::run(QpResult& result, bool warm_start, bool h_same, bool c_same) {
   auto x = w_.x.head(n_);
   auto z = w_.z.head(n_);
   auto& state = w_.state;
   const double tol = s_.tolerance;
 
-  const bool h_same = s_.reuse_factorization && w_.cached_n == n_ &&
-                      (w_.H_cached.topLeftCorner(n_, n_).array() == p_.H.array()).all();
-  const bool c_same = s_.reuse_factorization && w_.cached_cm == m_ && w_.cached_cn == n_ &&
-                      (m_ == 0 || (w_.C_cached.topLeftCorner(m_, n_).array() == p_.C.array()).all());
   const bool hot = warm_start && hotStartPossible(h_same, c_same);
   hot_ = hot;
   w_.hot_valid = false;
@@ -723,14 +721,32 @@ void GoldfarbIdnani::finish(QpResult& result, QpStatus status) {
   }
 }
 
-// Sizes, finiteness and lb <= ub; false for an invalid problem.
-bool validProblem(const QpProblemRef& p, int nmax, int mmax) {
+// True if the (rows x cols) matrix a is bitwise equal to the top-left block of the cache
+// (column by column memcmp; -0.0 and +0.0 differ, which only costs a cache miss).
+bool bitIdentical(const Eigen::MatrixXd& cache, const Eigen::Ref<const Eigen::MatrixXd>& a) {
+  const Eigen::Index rows = a.rows();
+  if (rows == 0) return true;
+  for (Eigen::Index j = 0; j < a.cols(); ++j) {
+    if (std::memcmp(cache.col(j).data(), a.col(j).data(), sizeof(double) * rows) != 0) return false;
+  }
+  return true;
+}
+
+// Sizes, finiteness and lb <= ub; false for an invalid problem. H and C are checked for
+// finiteness only if they are not bit-identical to the cached (validated) ones.
+bool validProblem(const QpProblemRef& p, int nmax, int mmax, const QpSettings& s,
+                  const ActiveSetQpSolver::Workspace& w, bool& h_same, bool& c_same) {
   const Eigen::Index n = p.g.size();
   const Eigen::Index m = p.C.rows();
+  h_same = c_same = false;
   if (n < 1 || n > nmax || m > mmax) return false;
   if (p.H.rows() != n || p.H.cols() != n || (m > 0 && p.C.cols() != n)) return false;
   if (p.lb.size() != m || p.ub.size() != m || p.lx.size() != n || p.ux.size() != n) return false;
-  if (!p.H.allFinite() || !p.g.allFinite() || !p.C.allFinite()) return false;
+  h_same = s.reuse_factorization && w.cached_n == n && bitIdentical(w.H_cached, p.H);
+  c_same = s.reuse_factorization && w.cached_cm == m && w.cached_cn == n &&
+           bitIdentical(w.C_cached, p.C);
+  if ((!h_same && !p.H.allFinite()) || !p.g.allFinite() || (!c_same && !p.C.allFinite()))
+    return false;
   for (Eigen::Index j = 0; j < m; ++j) {
     if (std::isnan(p.lb[j]) || std::isnan(p.ub[j]) || p.lb[j] > p.ub[j]) return false;
     if (p.lb[j] == kInf || p.ub[j] == -kInf) return false;
@@ -764,7 +780,8 @@ int ActiveSetQpSolver::maxVariables() const { return static_cast<int>(ws_->x.siz
 int ActiveSetQpSolver::maxConstraints() const { return static_cast<int>(ws_->cx.size()); }
 
 QpStatus ActiveSetQpSolver::solve(const QpProblemRef& problem, QpResult& result, bool warm_start) {
-  if (!validProblem(problem, maxVariables(), maxConstraints())) {
+  bool h_same = false, c_same = false;
+  if (!validProblem(problem, maxVariables(), maxConstraints(), settings_, *ws_, h_same, c_same)) {
     result.status = QpStatus::InvalidInput;
     result.iterations = 0;
     if (result.x.size() == problem.g.size()) result.x.setZero();
@@ -773,7 +790,7 @@ QpStatus ActiveSetQpSolver::solve(const QpProblemRef& problem, QpResult& result,
     return QpStatus::InvalidInput;
   }
   GoldfarbIdnani gi(problem, settings_, *ws_);
-  return gi.run(result, warm_start);
+  return gi.run(result, warm_start, h_same, c_same);
 }
 
 }  // namespace walk
