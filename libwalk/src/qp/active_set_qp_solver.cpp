@@ -180,6 +180,7 @@ class GoldfarbIdnani {
   bool dependent_ = false;
   bool redundant_ = false;       // an equality was skipped as redundant
   bool hot_ = false;             // this solve restarted from the kept factorisation
+  bool solved_on_active_ = false;  // x, u are refineOnActiveSet()'s for the current active set
 };
 
 bool GoldfarbIdnani::factorize(bool h_same) {
@@ -343,10 +344,12 @@ void GoldfarbIdnani::addToActiveSet(int id, int a, bool equality, bool z_current
   w_.active_eq[q_] = equality ? 1 : 0;
   w_.state[id] = equality ? qp_active::kEquality : (a > 0 ? qp_active::kLower : qp_active::kUpper);
   ++q_;
+  solved_on_active_ = false;
 }
 
 void GoldfarbIdnani::dropFromActiveSet(int k) {
   w_.state[w_.active_id[k]] = qp_active::kInactive;
+  solved_on_active_ = false;
   // Remove column k of R and the entry k of the active set.
   for (int j = k; j < q_ - 1; ++j) {
     w_.R.col(j).head(j + 2) = w_.R.col(j + 1).head(j + 2);
@@ -401,6 +404,7 @@ void GoldfarbIdnani::refineOnActiveSet() {
     w_.u.head(q_) = y.head(q_) + jtg.head(q_);
     w_.R.topLeftCorner(q_, q_).template triangularView<Eigen::Upper>().solveInPlace(w_.u.head(q_));
   }
+  solved_on_active_ = true;
 }
 
 void GoldfarbIdnani::dropNegativeMultipliers() {
@@ -633,7 +637,9 @@ QpStatus GoldfarbIdnani::run(QpResult& result, bool warm_start, bool h_same, boo
     }
   }
 
-  refineOnActiveSet();
+  // (Already done if nothing changed since the hot or warm start's solve on the active set;
+  // x and u would be recomputed bit for bit.)
+  if (!solved_on_active_) refineOnActiveSet();
   iterativeRefinement();
   finish(result, QpStatus::Optimal);
   return QpStatus::Optimal;
