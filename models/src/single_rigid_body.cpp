@@ -6,6 +6,8 @@
 
 #include <Eigen/Cholesky>
 
+#include "walk/core/math/rpy.hpp"
+#include "walk/core/math/skew.hpp"
 #include "walk/core/error.hpp"
 #include "walk/core/robot/dynamics.hpp"
 #include "walk/core/robot/kinematics.hpp"
@@ -13,23 +15,6 @@
 #include "walk/core/robot/robot_model.hpp"
 
 namespace walk {
-
-namespace {
-
-Eigen::Matrix3d skewOf(const Eigen::Vector3d& a) {
-  Eigen::Matrix3d S;
-  S << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
-  return S;
-}
-
-Eigen::Matrix3d rotZ(double yaw) {
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  Eigen::Matrix3d R;
-  R << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
-  return R;
-}
-
-}  // namespace
 
 SingleRigidBodyConfig singleRigidBodyFromRobot(const RobotModel& model,
                                                const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -72,18 +57,18 @@ SingleRigidBody::SingleRigidBody(const SingleRigidBodyConfig& config) : config_(
 }
 
 Eigen::Matrix3d SingleRigidBody::worldInertia(double yaw) const {
-  const Eigen::Matrix3d R = rotZ(yaw);
+  const Eigen::Matrix3d R = rotationZ(yaw);
   return R * config_.inertia * R.transpose();
 }
 
 Eigen::Matrix3d SingleRigidBody::worldInertiaInverse(double yaw) const {
-  const Eigen::Matrix3d R = rotZ(yaw);
+  const Eigen::Matrix3d R = rotationZ(yaw);
   return R * inertia_inverse_ * R.transpose();
 }
 
 void SingleRigidBody::continuous(double yaw, const Eigen::Ref<const Eigen::Matrix3Xd>& feet,
                                  StateMatrix& A, InputMatrix& B) const {
-  const Eigen::Matrix3d Rz = rotZ(yaw);
+  const Eigen::Matrix3d Rz = rotationZ(yaw);
   A.setZero();
   A.block<3, 3>(0, 6) = Rz.transpose();           // Theta_dot = Rz^T omega
   A.block<3, 3>(3, 9).setIdentity();              // p_dot = pd
@@ -92,7 +77,7 @@ void SingleRigidBody::continuous(double yaw, const Eigen::Ref<const Eigen::Matri
   B.setZero(13, 3 * c);
   const Eigen::Matrix3d Iinv = worldInertiaInverse(yaw);
   for (int i = 0; i < c; ++i) {
-    B.block<3, 3>(6, 3 * i) = Iinv * skewOf(feet.col(i));
+    B.block<3, 3>(6, 3 * i) = Iinv * skew(feet.col(i));
     B.block<3, 3>(9, 3 * i) = Eigen::Matrix3d::Identity() / config_.mass;
   }
 }
@@ -100,7 +85,7 @@ void SingleRigidBody::continuous(double yaw, const Eigen::Ref<const Eigen::Matri
 void SingleRigidBody::discrete(double yaw, const Eigen::Ref<const Eigen::Matrix3Xd>& feet,
                                double dt, StateMatrix& A_d, InputMatrix& B_d) const {
   // Terminating series of exp([A B; 0 0] dt) (M^3 = 0): written out block by block.
-  const Eigen::Matrix3d Rz = rotZ(yaw);
+  const Eigen::Matrix3d Rz = rotationZ(yaw);
   const Eigen::Matrix3d RzT = Rz.transpose();
   A_d.setIdentity();
   A_d.block<3, 3>(0, 6) = RzT * dt;
@@ -112,7 +97,7 @@ void SingleRigidBody::discrete(double yaw, const Eigen::Ref<const Eigen::Matrix3
   const Eigen::Matrix3d Iinv = worldInertiaInverse(yaw);
   const double inv_m = 1.0 / config_.mass;
   for (int i = 0; i < c; ++i) {
-    const Eigen::Matrix3d W = Iinv * skewOf(feet.col(i));  // omega_dot per unit force
+    const Eigen::Matrix3d W = Iinv * skew(feet.col(i));  // omega_dot per unit force
     B_d.block<3, 3>(0, 3 * i) = (0.5 * dt * dt) * (RzT * W);
     B_d.block<3, 3>(3, 3 * i) = Eigen::Matrix3d::Identity() * (0.5 * dt * dt * inv_m);
     B_d.block<3, 3>(6, 3 * i) = dt * W;

@@ -10,6 +10,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
+#include "walk/core/math/rpy.hpp"
+#include "walk/core/math/skew.hpp"
 #include "walk/core/error.hpp"
 
 namespace walk {
@@ -17,19 +19,6 @@ namespace walk {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-Eigen::Matrix3d skewOf(const Eigen::Vector3d& a) {
-  Eigen::Matrix3d S;
-  S << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
-  return S;
-}
-
-Eigen::Matrix3d rotZ(double yaw) {
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  Eigen::Matrix3d R;
-  R << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
-  return R;
-}
 
 using Mat63 = Eigen::Matrix<double, 6, 3>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
@@ -365,7 +354,7 @@ bool ConvexMpc::condense(const ConvexMpcProblem& pb, bool need_hessian) {
   int feet = 0;
   for (int j = 0; j < N; ++j) {
     const double yaw = (vary && j > 0) ? pb.reference(2, j - 1) : pb.state(2);
-    w.Rz[j] = rotZ(yaw);
+    w.Rz[j] = rotationZ(yaw);
     w.Iinv[j] = w.Rz[j] * model_.bodyInertiaInverse() * w.Rz[j].transpose();
     const Eigen::Vector3d pc = (vary && j > 0) ? Eigen::Vector3d(pb.reference.col(j - 1).segment<3>(3)) : p0;
     w.first[j] = feet;
@@ -373,7 +362,7 @@ bool ConvexMpc::condense(const ConvexMpcProblem& pb, bool need_hessian) {
     for (int leg = 0; leg < 4; ++leg) {
       if (pb.contacts(leg, j) == 0) continue;
       const Eigen::Vector3d foot = vary ? Eigen::Vector3d(pb.feet_horizon.col(4 * j + leg)) : Eigen::Vector3d(pb.feet.col(leg));
-      w.K[4 * j + c] = skewOf(foot - pc);
+      w.K[4 * j + c] = skew(foot - pc);
       w.legs[j][c++] = leg;
     }
     w.count[j] = c;
