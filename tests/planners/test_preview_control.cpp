@@ -13,16 +13,12 @@
 #include "walk/models/cart_table.hpp"
 #include "walk/planners/preview_control.hpp"
 
-// Count heap allocations of the whole process (glibc: interpose malloc in the executable).
-extern "C" void* __libc_malloc(std::size_t size);
+// Heap allocations of the whole process (malloc interposed), so that Eigen's are seen too.
+#include "support/allocation_counter.hpp"
 namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
+using walk::test::g_allocations;
+using walk::test::g_counting;
 }  // namespace
-extern "C" void* malloc(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  return __libc_malloc(size);
-}
 
 namespace {
 

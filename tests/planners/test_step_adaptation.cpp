@@ -10,17 +10,12 @@
 
 #include "walk/planners/step_adaptation.hpp"
 
-// Count heap allocations of the whole process (glibc: interpose malloc in the executable), so
-// that Eigen's allocations are seen as well as operator new.
-extern "C" void* __libc_malloc(std::size_t size);
+// Heap allocations of the whole process (malloc interposed), so that Eigen's are seen too.
+#include "support/allocation_counter.hpp"
 namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
+using walk::test::g_allocations;
+using walk::test::g_counting;
 }  // namespace
-extern "C" void* malloc(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  return __libc_malloc(size);
-}
 
 namespace {
 
