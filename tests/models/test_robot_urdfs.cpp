@@ -337,6 +337,18 @@ class BipedUrdf : public ::testing::Test {
   urdf::ModelInterfaceSharedPtr model;
 };
 
+// Every non-fixed joint is revolute, and there are twelve of them.
+void expectTwelveRevoluteJoints(const urdf::ModelInterface& model) {
+  int movable = 0;
+  for (const auto& [name, j] : model.joints_) {
+    if (j->type != urdf::Joint::FIXED) {
+      ++movable;
+      EXPECT_EQ(j->type, urdf::Joint::REVOLUTE) << name;
+    }
+  }
+  EXPECT_EQ(movable, 12);
+}
+
 TEST_F(BipedUrdf, HelperPathFindsTheShippedFile) {
   const std::string path = walk::robots::bipedUrdfPath();
   ASSERT_TRUE(std::filesystem::exists(path)) << path;
@@ -346,14 +358,7 @@ TEST_F(BipedUrdf, HelperPathFindsTheShippedFile) {
 TEST_F(BipedUrdf, TwelveRevoluteJointsRightLegFirst) {
   EXPECT_EQ(model->getRoot()->name, "pelvis");
   EXPECT_EQ(movableJointsInDocumentOrder(kBipedFile), kBipedJoints);
-  int movable = 0;
-  for (const auto& [name, j] : model->joints_) {
-    if (j->type != urdf::Joint::FIXED) {
-      ++movable;
-      EXPECT_EQ(j->type, urdf::Joint::REVOLUTE) << name;
-    }
-  }
-  EXPECT_EQ(movable, 12);
+  expectTwelveRevoluteJoints(*model);
   // Axes: yaw z, roll x, pitch y.
   const std::array<Vector3d, 6> axes = {Vector3d::UnitZ(), Vector3d::UnitX(), Vector3d::UnitY(),
                                         Vector3d::UnitY(), Vector3d::UnitY(), Vector3d::UnitX()};
@@ -540,14 +545,7 @@ TEST_F(QuadrupedUrdf, HelperPathFindsTheShippedFile) {
 TEST_F(QuadrupedUrdf, TwelveRevoluteJointsInLegOrderFrFlHrHl) {
   EXPECT_EQ(model->getRoot()->name, "body");
   EXPECT_EQ(movableJointsInDocumentOrder(kQuadrupedFile), kQuadrupedJoints);
-  int movable = 0;
-  for (const auto& [name, j] : model->joints_) {
-    if (j->type != urdf::Joint::FIXED) {
-      ++movable;
-      EXPECT_EQ(j->type, urdf::Joint::REVOLUTE) << name;
-    }
-  }
-  EXPECT_EQ(movable, 12);
+  expectTwelveRevoluteJoints(*model);
   const std::array<Vector3d, 3> axes = {Vector3d::UnitX(), Vector3d::UnitY(), Vector3d::UnitY()};
   for (std::size_t i = 0; i < kQuadrupedJoints.size(); ++i) {
     EXPECT_TRUE(toEigen(joint(*model, kQuadrupedJoints[i])->axis).isApprox(axes[i % 3]))
