@@ -133,7 +133,7 @@ int run(const std::vector<std::string>& args) {
   std::optional<walk::sim::CsvLog> csv_log;
   if (log) {
     csv_log.emplace(csv, sim.robot().jointNames(), sim.robot().feet(),
-                    sim.controller().referenceNames());
+                    sim.controller().referenceNames(), scenario.setup.run.log_digits);
   }
   walk::sim::RunResult result;
   {

@@ -1,11 +1,11 @@
 #include "walk/sim/csv_log.hpp"
 
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 
 #include "walk/core/error.hpp"
+#include "walk/core/text/number_text.hpp"
 
 namespace walk::sim {
 
@@ -14,8 +14,13 @@ constexpr std::size_t kFlushSize = 1 << 20;
 }
 
 CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& joints,
-               const std::vector<std::string>& feet, const std::vector<std::string>& references)
-    : path_(path) {
+               const std::vector<std::string>& feet, const std::vector<std::string>& references,
+               int digits)
+    : path_(path), digits_(digits) {
+  if (digits < 0 || digits > 17) {
+    throw Error("log: digits must be 0 (shortest round-trip text) or 1..17, got " +
+                std::to_string(digits));
+  }
   file_ = std::fopen(path.c_str(), "wb");
   if (!file_) {
     throw Error("log: cannot write '" + path + "': " + std::strerror(errno));
@@ -47,9 +52,9 @@ CsvLog::~CsvLog() {
 }
 
 void CsvLog::number(double v) {
-  char tmp[32];
-  const auto res = std::to_chars(tmp, tmp + sizeof(tmp), v);
-  buffer_.append(tmp, static_cast<std::size_t>(res.ptr - tmp));
+  char tmp[text::kNumberTextMax];
+  char* end = digits_ > 0 ? text::writeGeneral(tmp, v, digits_) : text::writeShortest(tmp, v);
+  buffer_.append(tmp, static_cast<std::size_t>(end - tmp));
 }
 
 void CsvLog::flushBuffer() {

@@ -198,6 +198,7 @@ Scenario loadFrom(ConfigFile& file, const std::string& source, const std::string
   if (auto l = root.optionalChild("log")) {
     l->expectMap();
     l->optional("rate", setup.run.log_rate, NumberCheck::positive());
+    l->optional("digits", setup.run.log_digits, NumberCheck::between(0, 17));
   }
   if (auto f = root.optionalChild("fall")) {
     f->expectMap();
@@ -325,7 +326,7 @@ std::string dumpScenario(const Scenario& s) {
   w.write("type", s.controller_type).write("rate", u.run.control_rate);
   if (s.controller_config) w.write("config", *s.controller_config);
   w.end();
-  w.beginMap("log").write("rate", u.run.log_rate).end();
+  w.beginMap("log").write("rate", u.run.log_rate).write("digits", u.run.log_digits).end();
   w.beginMap("fall");
   w.write("height_ratio", u.run.fall_height_ratio).write("tilt", u.run.fall_tilt);
   w.write("stop", u.run.stop_on_fall);

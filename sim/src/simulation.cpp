@@ -48,6 +48,8 @@ void validate(const SimulationConfig& c, double h) {
   require(c.control_rate > 0 && std::isfinite(c.control_rate), "controller.rate", "a number > 0",
           c.control_rate);
   require(c.log_rate > 0 && std::isfinite(c.log_rate), "log.rate", "a number > 0", c.log_rate);
+  require(c.log_digits >= 0 && c.log_digits <= 17, "log.digits", "an integer in 0..17",
+          c.log_digits);
   require(c.max_position > 0, "divergence.max_position", "a number > 0", c.max_position);
   require(c.max_velocity > 0, "divergence.max_velocity", "a number > 0", c.max_velocity);
   require(c.max_angular_velocity > 0, "divergence.max_angular_velocity", "a number > 0",

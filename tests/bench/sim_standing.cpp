@@ -47,7 +47,7 @@ void standing(benchmark::State& state, const char* scenario, bool dantzig) {
                                      &postures, overrides);
     walk::sim::Simulation sim(s.setup, std::move(s.controller));
     walk::sim::CsvLog log(csv, sim.robot().jointNames(), sim.robot().feet(),
-                          sim.controller().referenceNames());
+                          sim.controller().referenceNames(), s.setup.run.log_digits);
     state.ResumeTiming();
     const std::clock_t c0 = std::clock();
     const auto result = sim.run(&log);

@@ -2,6 +2,9 @@
 // the key; an exploding setup is stopped by the divergence check.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -56,7 +59,7 @@ std::string runLogged(const std::string& file, const std::vector<std::string>& o
                                           overrides);
   walk::sim::Simulation sim(scenario.setup, std::move(scenario.controller));
   walk::sim::CsvLog log(csv.string(), sim.robot().jointNames(), sim.robot().feet(),
-                        sim.controller().referenceNames());
+                        sim.controller().referenceNames(), scenario.setup.run.log_digits);
   const auto result = sim.run(&log);
   log.close();
   EXPECT_EQ(result.status, walk::sim::RunStatus::Completed) << result.message;
@@ -103,6 +106,49 @@ TEST(Scenario, TwoRunsWithOneSeedGiveByteIdenticalLogs) {
   EXPECT_NE(a, c);
   const std::string q = runLogged(scenarioPath("quadruped_stand_hold.yaml"), shorter, dir / "q1.csv");
   EXPECT_EQ(q, runLogged(scenarioPath("quadruped_stand_hold.yaml"), shorter, dir / "q2.csv"));
+}
+
+// Splits CSV text into fields (rows and columns flattened, empty fields kept).
+std::vector<std::string> csvFields(const std::string& text) {
+  std::vector<std::string> fields(1);
+  for (char c : text) {
+    if (c == ',' || c == '\n') {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+TEST(Scenario, LogDigitsRoundTheExactLog) {
+  // The same run logged exactly (digits 0: shortest round-trip text) and with 9 and 4
+  // significant digits: every number of a rounded log is printf("%.Ng") of the exact one, and
+  // within half a unit of its last digit.
+  const fs::path dir = scratch("digits");
+  const std::string file = scenarioPath("quadruped_stand_hold.yaml");
+  const auto exact = csvFields(runLogged(file, {"duration=0.05", "log.digits=0"}, dir / "e.csv"));
+  for (int digits : {9, 4}) {
+    const auto rounded = csvFields(runLogged(
+        file, {"duration=0.05", "log.digits=" + std::to_string(digits)}, dir / "r.csv"));
+    ASSERT_EQ(rounded.size(), exact.size());
+    int numbers = 0;
+    for (std::size_t i = 0; i < exact.size(); ++i) {
+      char* end = nullptr;
+      const double v = std::strtod(exact[i].c_str(), &end);
+      if (exact[i].empty() || *end != '\0') {  // header names and empty fields: unchanged
+        EXPECT_EQ(rounded[i], exact[i]);
+        continue;
+      }
+      ++numbers;
+      char expect[64];
+      std::snprintf(expect, sizeof(expect), "%.*g", digits, v);
+      ASSERT_EQ(rounded[i], expect) << "field " << i << " exact " << exact[i];
+      EXPECT_LE(std::abs(std::strtod(rounded[i].c_str(), nullptr) - v),
+                0.5 * std::pow(10.0, 1 - digits) * std::abs(v));
+    }
+    EXPECT_GT(numbers, 50 * 80);
+  }
 }
 
 // Error text of loading a scenario text, "" if it loads.
@@ -174,6 +220,10 @@ controller: {type: passive}
   EXPECT_TRUE(contains(e, "robot.joints.FR_kneee")) << e;
   e = loadError(std::string(kGood) + "log: {rate: 300}\n");
   EXPECT_TRUE(contains(e, "log.rate")) << e;
+  e = loadError(std::string(kGood) + "log: {digits: 18}\n");
+  EXPECT_TRUE(contains(e, "log.digits")) << e;
+  e = loadError(std::string(kGood) + "log: {digits: 4.5}\n");
+  EXPECT_TRUE(contains(e, "log.digits")) << e;
   e = loadError(std::string(kGood) +
                 "disturbances: [{type: push, direction: [0, 0, 0], magnitude: 1, start: 0, "
                 "duration: 1}]\n");

@@ -7,8 +7,9 @@
 /// com_x..com_z; q_<joint>, qd_<joint>, tau_<joint> for every joint; <foot>_fx, _fy, _fz,
 /// _tx, _ty, _tz for every foot (sole frame); zmp_x, zmp_y, zmp_z (measured, world; empty
 /// when no foot is loaded); imu_gx..imu_gz, imu_ax..imu_az (IMU frame); ref_<name> for each
-/// controller reference. Numbers are written as the shortest text that reads back to the
-/// same double, so two identical runs give byte-identical files.
+/// controller reference. Numbers are written as printf's "%.<digits>g" (9 significant digits
+/// by default, walk::text::writeGeneral) or, with digits 0, as the shortest text that reads
+/// back to the same double; two identical runs give byte-identical files either way.
 
 #include <Eigen/Core>
 #include <cstdio>
@@ -22,9 +23,11 @@ namespace walk::sim {
 /// Writes the CSV log to a file, buffered. Not copyable.
 class CsvLog {
  public:
-  /// Opens `path` for writing and writes the header; walk::Error naming the path on failure.
+  /// Opens `path` for writing and writes the header; walk::Error naming the path on failure,
+  /// or if digits is not in 0..17 (0: shortest round-trip text, else significant digits).
   CsvLog(const std::string& path, const std::vector<std::string>& joints,
-         const std::vector<std::string>& feet, const std::vector<std::string>& references);
+         const std::vector<std::string>& feet, const std::vector<std::string>& references,
+         int digits = 9);
   ~CsvLog();
   CsvLog(const CsvLog&) = delete;
   CsvLog& operator=(const CsvLog&) = delete;
@@ -45,6 +48,7 @@ class CsvLog {
   std::FILE* file_ = nullptr;
   std::string buffer_;
   long rows_ = 0;
+  int digits_ = 9;
   bool failed_ = false;
 };
 

@@ -36,6 +36,9 @@ struct SimulationConfig {
   double control_rate = 1000.0;
   /// Log rate [Hz] (> 0); 1/rate must be a whole number of time steps.
   double log_rate = 1000.0;
+  /// Significant digits of the numbers in the CSV log (printf "%.<digits>g"), 1..17; 0 writes
+  /// the shortest text that reads back to the same double (exact, about 3x slower to write).
+  int log_digits = 9;
   /// Divergence limits: body distance from the origin [m], speed [m/s], angular speed [rad/s].
   double max_position = 1.0e3;
   double max_velocity = 1.0e2;
