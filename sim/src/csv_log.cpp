@@ -1,5 +1,6 @@
 #include "walk/sim/csv_log.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -27,7 +28,6 @@ CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& joints,
   }
   // We buffer ourselves: no stdio buffer (which would be allocated at the first write).
   std::setvbuf(file_, nullptr, _IONBF, 0);
-  buffer_.reserve(kFlushSize + 65536);
   std::string h = "t,base_x,base_y,base_z,base_qw,base_qx,base_qy,base_qz,base_vx,base_vy,"
                   "base_vz,base_wx,base_wy,base_wz,com_x,com_y,com_z";
   for (const char* p : {"q_", "qd_", "tau_"}) {
@@ -40,8 +40,12 @@ CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& joints,
   }
   h += ",zmp_x,zmp_y,zmp_z,imu_gx,imu_gy,imu_gz,imu_ax,imu_ay,imu_az";
   for (const auto& r : references) h.append(",ref_").append(r);
-  buffer_ += h;
-  buffer_ += '\n';
+  h += '\n';
+  const auto columns = static_cast<std::size_t>(std::count(h.begin(), h.end(), ',') + 1);
+  row_room_ = columns * (text::kNumberTextMax + 1);
+  buffer_.resize(std::max(kFlushSize, h.size()) + row_room_);
+  std::memcpy(buffer_.data(), h.data(), h.size());
+  end_ = h.size();
 }
 
 CsvLog::~CsvLog() {
@@ -51,24 +55,31 @@ CsvLog::~CsvLog() {
   }
 }
 
-void CsvLog::number(double v) {
-  char tmp[text::kNumberTextMax];
-  char* end = digits_ > 0 ? text::writeGeneral(tmp, v, digits_) : text::writeShortest(tmp, v);
-  buffer_.append(tmp, static_cast<std::size_t>(end - tmp));
+void CsvLog::number(double v, char separator) {
+  char* at = buffer_.data() + end_;
+  char* end = digits_ > 0 ? text::writeGeneral(at, v, digits_) : text::writeShortest(at, v);
+  *end++ = separator;
+  end_ = static_cast<std::size_t>(end - buffer_.data());
 }
 
 void CsvLog::flushBuffer() {
-  if (!file_ || buffer_.empty()) return;
-  if (std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) failed_ = true;
-  buffer_.clear();
+  if (!file_ || end_ == 0) return;
+  if (std::fwrite(buffer_.data(), 1, end_, file_) != end_) failed_ = true;
+  end_ = 0;
 }
 
 void CsvLog::write(const SensorData& s, const Eigen::VectorXd& references) {
-  auto num = [&](double v) {
-    buffer_ += ',';
-    number(v);
-  };
-  number(s.time);
+  // A row with more numbers than the header has columns (sensor data of another robot, more
+  // references than named) is not written; close() then reports the failure.
+  const auto numbers = static_cast<std::size_t>(26 + s.q.size() + s.qd.size() + s.tau.size() +
+                                                6 * s.feet.size() + references.size());
+  if (numbers * (text::kNumberTextMax + 1) > row_room_) {
+    failed_ = true;
+    return;
+  }
+  if (end_ + row_room_ > buffer_.size()) flushBuffer();
+  auto num = [&](double v) { number(v, ','); };
+  num(s.time);
   const Eigen::Vector3d p = s.base_pose.translation();
   const Eigen::Quaterniond q(s.base_pose.linear());
   for (double v : {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()}) num(v);
@@ -85,14 +96,15 @@ void CsvLog::write(const SensorData& s, const Eigen::VectorXd& references) {
   if (s.zmp_valid) {
     for (int i = 0; i < 3; ++i) num(s.zmp[i]);
   } else {
-    buffer_ += ",,,";
+    std::memcpy(buffer_.data() + end_, ",,,", 3);
+    end_ += 3;
   }
   for (int i = 0; i < 3; ++i) num(s.imu.gyro[i]);
   for (int i = 0; i < 3; ++i) num(s.imu.accel[i]);
   for (Eigen::Index i = 0; i < references.size(); ++i) num(references[i]);
-  buffer_ += '\n';
+  buffer_[end_ - 1] = '\n';  // the last separator ends the row
   ++rows_;
-  if (buffer_.size() >= kFlushSize) flushBuffer();
+  if (end_ >= kFlushSize) flushBuffer();
 }
 
 void CsvLog::close() {

@@ -140,8 +140,12 @@ char* writeGeneral(char* out, double v, int digits) {
     N /= 10;
     ++X;
   }
-  if (v < 0.0) *out++ = '-';
-  char d[17];
+  // The text is built in t with fixed-size copies (which may copy junk past the end of what
+  // is kept) and moved to out with one fixed-size copy: no variable-length memcpy calls.
+  char t[64];
+  char* o = t;
+  if (v < 0.0) *o++ = '-';
+  char d[32] = {};
   writeDigits(d, N, P);
   int len = P;
   while (len > 1 && d[len - 1] == '0') --len;  // %g removes trailing zeros
@@ -149,40 +153,47 @@ char* writeGeneral(char* out, double v, int digits) {
     // Fixed notation: P - 1 - X decimals before trailing-zero removal.
     if (X >= 0) {
       const int int_digits = X + 1;  // <= P: d holds every digit of the integer part
-      std::memcpy(out, d, static_cast<std::size_t>(int_digits));
-      out += int_digits;
-      if (len <= int_digits) return out;  // no fraction left after removing zeros
-      *out++ = '.';
-      std::memcpy(out, d + int_digits, static_cast<std::size_t>(len - int_digits));
-      return out + (len - int_digits);
+      std::memcpy(o, d, 16);
+      o += int_digits;
+      if (len > int_digits) {
+        *o = '.';
+        std::memcpy(o + 1, d + int_digits, 16);
+        o += 1 + (len - int_digits);
+      }
+    } else {
+      std::memcpy(o, "0.000000", 8);
+      o += 2 + (-X - 1);
+      std::memcpy(o, d, 16);
+      o += len;
     }
-    *out++ = '0';
-    *out++ = '.';
-    for (int i = 0; i < -X - 1; ++i) *out++ = '0';
-    std::memcpy(out, d, static_cast<std::size_t>(len));
-    return out + len;
-  }
-  // Exponent notation: d[.ddd]e+XX.
-  *out++ = d[0];
-  if (len > 1) {
-    *out++ = '.';
-    std::memcpy(out, d + 1, static_cast<std::size_t>(len - 1));
-    out += len - 1;
-  }
-  *out++ = 'e';
-  int e = X;
-  if (e < 0) {
-    *out++ = '-';
-    e = -e;
   } else {
-    *out++ = '+';
+    // Exponent notation: d[.ddd]e+XX.
+    o[0] = d[0];
+    if (len > 1) {
+      o[1] = '.';
+      std::memcpy(o + 2, d + 1, 16);
+      o += len + 1;
+    } else {
+      o += 1;
+    }
+    *o++ = 'e';
+    int e = X;
+    if (e < 0) {
+      *o++ = '-';
+      e = -e;
+    } else {
+      *o++ = '+';
+    }
+    if (e >= 100) {
+      *o++ = static_cast<char>('0' + e / 100);
+      e %= 100;
+    }
+    std::memcpy(o, kDigitPairs + 2 * e, 2);
+    o += 2;
   }
-  if (e >= 100) {
-    *out++ = static_cast<char>('0' + e / 100);
-    e %= 100;
-  }
-  std::memcpy(out, kDigitPairs + 2 * e, 2);
-  return out + 2;
+  static_assert(kNumberTextMax == 32);
+  std::memcpy(out, t, kNumberTextMax);  // o - t <= 23 (sign, 15 digits, '.', "e-308")
+  return out + (o - t);
 }
 
 char* writeShortest(char* out, double v) {

@@ -41,12 +41,15 @@ class CsvLog {
   const std::string& path() const { return path_; }
 
  private:
-  void number(double v);
+  // Writes v and a separator at end_; the row's room was ensured by write().
+  void number(double v, char separator);
   void flushBuffer();
 
   std::string path_;
   std::FILE* file_ = nullptr;
-  std::string buffer_;
+  std::vector<char> buffer_;  // sized once; [0, end_) holds unwritten text
+  std::size_t end_ = 0;
+  std::size_t row_room_ = 0;  // bytes a row can take at most
   long rows_ = 0;
   int digits_ = 9;
   bool failed_ = false;

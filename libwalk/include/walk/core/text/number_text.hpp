@@ -13,11 +13,13 @@
 
 namespace walk::text {
 
-/// Characters writeGeneral() and writeShortest() write at most (no terminating NUL).
+/// Room writeGeneral() and writeShortest() need at out: the text is at most 24 characters (no
+/// terminating NUL), but writeGeneral() may overwrite all of out[0, kNumberTextMax).
 inline constexpr int kNumberTextMax = 32;
 
-/// Writes v as printf("%.*g", digits, v) into out[0, kNumberTextMax); returns one past the last
-/// character written. digits is clamped to [1, 17]. Never allocates, never throws.
+/// Writes v as printf("%.*g", digits, v) to out (room for kNumberTextMax characters); returns
+/// one past the text's last character (what follows is unspecified). digits is clamped to
+/// [1, 17]. Never allocates, never throws.
 char* writeGeneral(char* out, double v, int digits);
 
 /// Writes the shortest text that reads back to the same double (std::to_chars(v)).
