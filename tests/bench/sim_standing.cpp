@@ -5,13 +5,15 @@
 //
 // Goal: at least 100x on one core. Each iteration simulates 1 s (1000 steps, control and log
 // at 1 kHz, CSV on) of the shipped standing scenario with its own solver settings (QuickStep,
-// warm-started joints; see the scenario files), and with the exact Dantzig LCP for comparison.
+// warm-started joints; see the scenario files), without the log (the cost of physics, sensors
+// and controller alone), and with the exact Dantzig LCP for comparison.
 //
 //   bench_sim_standing --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <ctime>
 #include <filesystem>
+#include <optional>
 
 #include "walk/models/robots.hpp"
 #include "walk/sim/csv_log.hpp"
@@ -31,7 +33,13 @@ std::optional<walk::sim::Posture> postures(const std::string& name, const std::s
                             walk::robots::quadrupedNominalBaseHeight()};
 }
 
-void standing(benchmark::State& state, const char* scenario, bool dantzig) {
+// solver: the scenario's own (QuickStep) or the exact Dantzig LCP; log: CSV on (the goal's
+// setting) or off (what the physics, sensors and controller alone cost).
+enum class Solver { Scenario, Dantzig };
+enum class Log { On, Off };
+
+void standing(benchmark::State& state, const char* scenario, Solver solver, Log log_mode) {
+  const bool dantzig = solver == Solver::Dantzig;
   const std::string path = std::string(WALK_SOURCE_DIR) + "/sim/scenarios/" + scenario;
   const std::string csv =
       (std::filesystem::temp_directory_path() / "walk_bench_sim_standing.csv").string();
@@ -46,12 +54,15 @@ void standing(benchmark::State& state, const char* scenario, bool dantzig) {
     auto s = walk::sim::loadScenario(path, walk::sim::ControllerRegistry::withBuiltins(),
                                      &postures, overrides);
     walk::sim::Simulation sim(s.setup, std::move(s.controller));
-    walk::sim::CsvLog log(csv, sim.robot().jointNames(), sim.robot().feet(),
-                          sim.controller().referenceNames(), s.setup.run.log_digits);
+    std::optional<walk::sim::CsvLog> log;
+    if (log_mode == Log::On) {
+      log.emplace(csv, sim.robot().jointNames(), sim.robot().feet(),
+                  sim.controller().referenceNames(), s.setup.run.log_digits);
+    }
     state.ResumeTiming();
     const std::clock_t c0 = std::clock();
-    const auto result = sim.run(&log);
-    log.close();
+    const auto result = sim.run(log ? &*log : nullptr);
+    if (log) log->close();
     cpu += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     simulated += result.simulated_time;
     if (result.status != walk::sim::RunStatus::Completed) {
@@ -67,13 +78,19 @@ void standing(benchmark::State& state, const char* scenario, bool dantzig) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(standing, biped, "biped_stand_hold.yaml", false)
+BENCHMARK_CAPTURE(standing, biped, "biped_stand_hold.yaml", Solver::Scenario, Log::On)
     ->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(standing, quadruped, "quadruped_stand_hold.yaml", false)
+BENCHMARK_CAPTURE(standing, quadruped, "quadruped_stand_hold.yaml", Solver::Scenario, Log::On)
     ->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(standing, biped_dantzig, "biped_stand_hold.yaml", true)
+BENCHMARK_CAPTURE(standing, biped_no_log, "biped_stand_hold.yaml", Solver::Scenario, Log::Off)
     ->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(standing, quadruped_dantzig, "quadruped_stand_hold.yaml", true)
+BENCHMARK_CAPTURE(standing, quadruped_no_log, "quadruped_stand_hold.yaml", Solver::Scenario,
+                  Log::Off)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(standing, biped_dantzig, "biped_stand_hold.yaml", Solver::Dantzig, Log::On)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(standing, quadruped_dantzig, "quadruped_stand_hold.yaml", Solver::Dantzig,
+                  Log::On)
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();
