@@ -1,39 +1,15 @@
 // After initialisation a simulation step (control, sensors, actuators, contacts, ODE step,
-// logging) allocates no heap memory: malloc is counted by interposing it in this executable.
+// logging) allocates no heap memory: malloc is counted by interposing it in this executable
+// (tests/support/allocation_counter.hpp).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
 #include <filesystem>
 
+#include "support/allocation_counter.hpp"
 #include "walk/models/robots.hpp"
 #include "walk/sim/csv_log.hpp"
 #include "walk/sim/hold_controller.hpp"
 #include "walk/sim/simulation.hpp"
-
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-}
-
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-extern "C" void* malloc(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  return __libc_malloc(n);
-}
-extern "C" void* calloc(std::size_t n, std::size_t s) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  return __libc_calloc(n, s);
-}
-extern "C" void* realloc(void* p, std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  return __libc_realloc(p, n);
-}
 
 namespace {
 
@@ -62,14 +38,16 @@ TEST(NoAllocation, SimulationStepAllocatesNothingAfterWarmUp) {
     s.pushes = {push};
     walk::sim::Simulation sim(s, std::make_unique<walk::sim::HoldController>());
     const auto csv = std::filesystem::path(WALK_BINARY_DIR) / "walk_sim_no_allocation.csv";
-    walk::sim::CsvLog log(csv.string(), sim.robot().jointNames(), sim.robot().feet(), {});
+    // Log numbers with 9 digits (the default) for the biped, exact shortest text otherwise.
+    walk::sim::CsvLog log(csv.string(), sim.robot().jointNames(), sim.robot().feet(), {},
+                          biped ? 9 : 0);
     for (int k = 0; k < 300; ++k) ASSERT_TRUE(sim.step(&log));  // warm-up: contacts settle
-    g_allocations = 0;
-    g_counting = true;
-    for (int k = 0; k < 500; ++k) sim.step(&log);
-    g_counting = false;
-    EXPECT_EQ(g_allocations.load(), 0)
-        << (biped ? "biped" : "quadruped") << (quickstep ? ", quickstep" : ", dantzig");
+    {
+      walk::test::AllocationCounter counter;
+      for (int k = 0; k < 500; ++k) sim.step(&log);
+      EXPECT_EQ(counter.count(), 0)
+          << (biped ? "biped" : "quadruped") << (quickstep ? ", quickstep" : ", dantzig");
+    }
     log.close();
   }
 }
