@@ -49,7 +49,10 @@ StepSchedule::StepSchedule(const FootstepPlan& plan) {
         push(timing.single_support, stance == 0 ? SupportPhase::Right : SupportPhase::Left, target,
              target, step);
     single->swing = swing;
-    single->landing = FootPose{s.position, s.yaw};
+    // Unwrapped landing yaw: the plan's yaw plus the multiple of 2 pi nearest the foot's yaw
+    // before the step, so the foot turns by the shorter angle and its yaw stays continuous.
+    const double turn = std::remainder(s.yaw - feet[swing].yaw, 2.0 * M_PI);
+    single->landing = FootPose{s.position, feet[swing].yaw + turn};
     feet[swing] = single->landing;
     zmp = target;
   }

@@ -229,6 +229,46 @@ TEST(FootTrajectories, SwingFeet) {
   const walk::SchedulePhase& single = ws.phases()[2];
   const double mid = wf.evaluate(0, 2, single.start + 0.5 * single.duration).yaw;
   EXPECT_NEAR(mid, 0.1 + 0.5 * (2 * M_PI - 6.0), 1e-12);
+  // The landing yaw is unwrapped: the swing ends where the next phase's stance starts (no 2 pi
+  // jump), and it is the plan's yaw up to a multiple of 2 pi.
+  const double end = wf.evaluate(0, 2, single.start + single.duration).yaw;
+  EXPECT_NEAR(end, single.landing.yaw, 1e-12);
+  EXPECT_NEAR(end, wf.evaluate(0, 3, ws.phases()[3].start).yaw, 1e-12);
+  EXPECT_NEAR(std::remainder(single.landing.yaw - wrap.steps[0].yaw, 2 * M_PI), 0.0, 1e-12);
+}
+
+TEST(FootTrajectories, YawIsContinuousWhenTurningInPlaceThroughPi) {
+  // Turning in place by 0.6 rad per pair of steps through +-pi, with the plan's yaws given in
+  // (-pi, pi]:
+  // the sampled foot yaws change smoothly (no 2 pi jump) and always equal the plan's modulo
+  // 2 pi at the landings.
+  walk::FootstepPlan plan = walk::straightFootstepPlan(12, 0.0, 0.2);
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    const double yaw = 0.6 * static_cast<double>(i / 2 + 1);
+    const double side = plan.steps[i].foot == walk::Foot::Right ? -0.1 : 0.1;
+    plan.steps[i].position = Eigen::Vector2d(-side * std::sin(yaw), side * std::cos(yaw));
+    plan.steps[i].yaw = std::remainder(yaw, 2 * M_PI);
+  }
+  const walk::StepSchedule schedule(plan);
+  const walk::FootTrajectories feet(schedule, plan.swing_height);
+  double previous[2] = {0.0, 0.0};
+  int phase = 0;
+  for (int k = 0; k < schedule.sampleCount(plan.sample_period); ++k) {
+    const double t = k * plan.sample_period;
+    phase = schedule.phaseAt(t, phase);
+    for (int foot = 0; foot < 2; ++foot) {
+      const double yaw = feet.evaluate(foot, phase, t).yaw;
+      if (k > 0) EXPECT_LT(std::abs(yaw - previous[foot]), 0.05) << "t " << t << " foot " << foot;
+      previous[foot] = yaw;
+    }
+  }
+  EXPECT_GT(previous[0], M_PI);  // turned past pi without wrapping
+  for (const auto& p : schedule.phases()) {
+    if (p.swing < 0) continue;
+    EXPECT_NEAR(std::remainder(p.landing.yaw - plan.steps[static_cast<std::size_t>(p.step)].yaw,
+                               2 * M_PI),
+                0.0, 1e-12);
+  }
 }
 
 }  // namespace

@@ -35,7 +35,10 @@ struct SchedulePhase {
   Eigen::Vector2d zmp_end = Eigen::Vector2d::Zero();    ///< ZMP reference at end (x, y) [m]
   FootPose feet[2];  ///< poses of the right (0) and left (1) foot at the start
   int swing = -1;    ///< swinging foot (0 right, 1 left), -1 in double support
-  FootPose landing;  ///< where the swing foot lands (swing >= 0)
+  /// Where the swing foot lands (swing >= 0). Its yaw is unwrapped: the plan's yaw plus the
+  /// multiple of 2 pi nearest the foot's yaw before the step (the foot turns by the shorter
+  /// angle, and the yaws along the schedule are continuous).
+  FootPose landing;
   int step = -1;     ///< index of the plan step this phase belongs to, -1 stand / final
 };
 
