@@ -102,6 +102,33 @@ TEST(ForceDistribution, QuadrupedStandingReproducesWeight) {
   EXPECT_EQ(out.variables, 12);
 }
 
+TEST(ForceDistribution, RepeatedSolvesHotStartAndAgreeWithColdOnes) {
+  // A control loop: same contacts, the desired wrench changing a little. With warm start the
+  // second and later solves restart from the kept factorisation (hot_started) and give the
+  // cold solver's forces; a change of the contact set starts cold again.
+  auto feet = quadrupedFeet();
+  ContactForceDistribution warm(4);
+  ContactForceDistributionSettings cold_settings;
+  cold_settings.warm_start = false;
+  ContactForceDistribution cold(4, cold_settings);
+  ContactForces a, b;
+  ContactSet set{.points = feet};
+  for (int k = 0; k < 5; ++k) {
+    const Eigen::Vector3d force(2.0 * k, -1.0 * k, 9.0 * kG + 3.0 * k);
+    const Eigen::Vector3d torque(0.3 * k, -0.2 * k, 0.1);
+    ASSERT_EQ(warm.solvePassivity(set, force, torque, {}, a), QpStatus::Optimal);
+    ASSERT_EQ(cold.solvePassivity(set, force, torque, {}, b), QpStatus::Optimal);
+    EXPECT_EQ(a.hot_started, k > 0) << k;
+    EXPECT_FALSE(b.hot_started);
+    EXPECT_LE((a.point_forces - b.point_forces).cwiseAbs().maxCoeff(), 1e-7) << k;
+  }
+  const std::array<bool, 4> three = {true, true, false, true};
+  ContactSet fewer{.points = feet, .point_active = three};
+  ASSERT_EQ(warm.solvePassivity(fewer, {0, 0, 9.0 * kG}, Eigen::Vector3d::Zero(), {}, a),
+            QpStatus::Optimal);
+  EXPECT_FALSE(a.hot_started);
+}
+
 TEST(ForceDistribution, RandomFeasibleWrenchesReproduced) {
   // Wrenches made by random admissible forces on tilted feet are feasible by construction.
   std::mt19937 rng(3);

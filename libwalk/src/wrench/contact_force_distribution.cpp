@@ -163,6 +163,7 @@ QpStatus ContactForceDistribution::solve(const ContactSet& contacts,
   out.wrench.setZero();
   out.wrench_error = -w_desired;
   out.iterations = 0;
+  out.hot_started = false;
   out.variables = 0;
   out.objective = 0.0;
 
@@ -320,6 +321,7 @@ QpStatus ContactForceDistribution::solve(const ContactSet& contacts,
   const QpStatus status = solver_->solve(problem, result, same_layout);
   out.status = status;
   out.iterations = result.iterations;
+  out.hot_started = result.hot_started;
 
   const bool have_x = result.x.size() == n && result.x.allFinite() &&
                       (status == QpStatus::Optimal || status == QpStatus::IterationLimit);

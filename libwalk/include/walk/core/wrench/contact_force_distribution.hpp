@@ -100,6 +100,9 @@ struct ContactForces {
   double objective = 0.0;  ///< value of the cost at the solution
   int iterations = 0;      ///< QP iterations
   int variables = 0;       ///< QP variables (3 x active point forces)
+  /// The active-set backend restarted from the kept factorisation of the previous solve (same
+  /// contacts and weights, warm start on; see walk::QpResult::hot_started).
+  bool hot_started = false;
 };
 
 /// Solves the contact-force distribution QP (see the file comment).
