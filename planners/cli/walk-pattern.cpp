@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "walk/core/error.hpp"
 #include "walk/core/robot/robot_model.hpp"
 #include "walk/models/robots.hpp"
@@ -200,23 +202,6 @@ std::string csv(const walk::WalkingPattern& p, const FilterReport& filter) {
   return out;
 }
 
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof(buf), "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 /// What the summary reports of the generator that made the pattern.
 struct GeneratorReport {
   std::string name;
@@ -229,64 +214,29 @@ std::string json(const walk::FootstepPlan& plan, const GeneratorReport& g,
                  const std::string& source) {
   const walk::ZmpErrorStats e = walk::zmpErrorStats(p);
   const Eigen::Index last = p.size() - 1;
-  std::string out = "{\n";
-  auto field = [&](const char* key, double v, bool comma = true) {
-    out += "  \"";
-    out += key;
-    out += "\": ";
-    append(out, v);
-    out += comma ? ",\n" : "\n";
-  };
-  out += "  \"plan\": " + jsonString(source) + ",\n";
-  out += "  \"generator\": " + jsonString(g.name) + ",\n";
-  field("steps", static_cast<double>(plan.steps.size()));
-  field("duration", g.duration);
-  field("samples", static_cast<double>(p.size()));
-  field("sample_period", plan.sample_period);
-  field("preview_samples", plan.previewSamples());
+  nlohmann::ordered_json j;
+  j["plan"] = source;
+  j["generator"] = g.name;
+  j["steps"] = plan.steps.size();
+  j["duration"] = g.duration;
+  j["samples"] = p.size();
+  j["sample_period"] = plan.sample_period;
+  j["preview_samples"] = plan.previewSamples();
   if (g.gains != nullptr) {
-    out += "  \"gains\": {\"integral\": ";
-    append(out, g.gains->integral);
-    out += ", \"state\": [";
-    for (int i = 0; i < 3; ++i) {
-      if (i) out += ", ";
-      append(out, g.gains->state(i));
-    }
-    out += "]},\n";
+    j["gains"] = {{"integral", g.gains->integral},
+                  {"state", {g.gains->state(0), g.gains->state(1), g.gains->state(2)}}};
   }
-  out += "  \"zmp_error\": {\"max\": ";
-  append(out, e.max);
-  out += ", \"rms\": ";
-  append(out, e.rms);
-  out += ", \"max_x\": ";
-  append(out, e.max_x);
-  out += ", \"max_y\": ";
-  append(out, e.max_y);
-  out += "},\n";
+  j["zmp_error"] = {{"max", e.max}, {"rms", e.rms}, {"max_x", e.max_x}, {"max_y", e.max_y}};
   if (filter.on) {
-    out += "  \"dynamic_filter\": {\"robot\": " + jsonString(walk::robots::bipedUrdfPath());
-    out += ", \"multibody_zmp_error_peak_before\": ";
-    append(out, filter.peak_before);
-    out += ", \"multibody_zmp_error_peak_after\": ";
-    append(out, filter.peak_after);
-    out += ", \"multibody_zmp_error_rms_before\": ";
-    append(out, filter.rms_before);
-    out += ", \"multibody_zmp_error_rms_after\": ";
-    append(out, filter.rms_after);
-    out += "},\n";
+    j["dynamic_filter"] = {{"robot", walk::robots::bipedUrdfPath()},
+                           {"multibody_zmp_error_peak_before", filter.peak_before},
+                           {"multibody_zmp_error_peak_after", filter.peak_after},
+                           {"multibody_zmp_error_rms_before", filter.rms_before},
+                           {"multibody_zmp_error_rms_after", filter.rms_after}};
   }
-  out += "  \"com_final\": [";
-  append(out, p.com_position(0, last));
-  out += ", ";
-  append(out, p.com_position(1, last));
-  out += ", ";
-  append(out, p.com_position(2, last));
-  out += "],\n  \"zmp_reference_final\": [";
-  append(out, p.zmp_reference(0, last));
-  out += ", ";
-  append(out, p.zmp_reference(1, last));
-  out += "]\n}\n";
-  return out;
+  j["com_final"] = {p.com_position(0, last), p.com_position(1, last), p.com_position(2, last)};
+  j["zmp_reference_final"] = {p.zmp_reference(0, last), p.zmp_reference(1, last)};
+  return j.dump(2) + "\n";
 }
 
 void writeOutput(const std::string& path, const std::string& text) {
