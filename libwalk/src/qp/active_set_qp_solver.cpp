@@ -12,6 +12,11 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define WALK_QP_X86_DISPATCH 1
+#include <immintrin.h>
+#endif
+
 #include <walk/core/error.hpp>
 #include <walk/core/qp/qp_solver.hpp>
 
@@ -19,6 +24,221 @@ namespace walk {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Dense kernels of the solver on raw column-major storage (leading dimension ld); the
+// per-iteration cost is in these loops. On x86-64 (GCC, Clang) each kernel also has an AVX2 +
+// FMA version (target attribute: intrinsics for the products, the plain loops below compiled
+// for AVX2 otherwise), chosen at run time when the CPU has both; the project itself builds for
+// the baseline (SSE2), where the two matrix-vector products go through Eigen.
+#ifdef WALK_QP_X86_DISPATCH
+#define WALK_QP_BODY inline __attribute__((always_inline))
+#define WALK_QP_AVX2 __attribute__((target("avx2,fma"), noinline))
+bool detectAvx2Fma() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+}
+const bool kAvx2Fma = detectAvx2Fma();
+#else
+#define WALK_QP_BODY inline
+constexpr bool kAvx2Fma = false;
+#endif
+
+// A -= scale t s', A (rows x cols), t (rows), s (cols); t, s must not overlap A.
+WALK_QP_BODY void rank1UpdateBody(int rows, int cols, double* __restrict A, long ld,
+                                  const double* __restrict t, const double* __restrict s,
+                                  double scale) {
+  int j = 0;
+  for (; j + 2 <= cols; j += 2) {
+    double* a0 = A + j * ld;
+    double* a1 = a0 + ld;
+    const double s0 = scale * s[j], s1 = scale * s[j + 1];
+    for (int i = 0; i < rows; ++i) {
+      a0[i] -= s0 * t[i];
+      a1[i] -= s1 * t[i];
+    }
+  }
+  for (; j < cols; ++j) {
+    double* a0 = A + j * ld;
+    const double s0 = scale * s[j];
+    for (int i = 0; i < rows; ++i) a0[i] -= s0 * t[i];
+  }
+}
+
+// Rotation of two columns: (a0, a1) <- (c a0 + s a1, c a1 - s a0).
+WALK_QP_BODY void rotateColumnsBody(int rows, double* __restrict a0, double* __restrict a1,
+                                    double c, double s) {
+  for (int i = 0; i < rows; ++i) {
+    const double t0 = a0[i];
+    const double t1 = a1[i];
+    a0[i] = c * t0 + s * t1;
+    a1[i] = c * t1 - s * t0;
+  }
+}
+
+// y <- R^-T y, R (q x q) upper triangular, by forward substitution with dot products down its
+// columns.
+WALK_QP_BODY void forwardSubstituteTransposedBody(int q, const double* __restrict R, long ld,
+                                                  double* __restrict y) {
+  for (int i = 0; i < q; ++i) {
+    const double* Ri = R + i * ld;
+    double s0 = 0.0, s1 = 0.0;
+    int k = 0;
+    for (; k + 2 <= i; k += 2) {
+      s0 += Ri[k] * y[k];
+      s1 += Ri[k + 1] * y[k + 1];
+    }
+    if (k < i) s0 += Ri[k] * y[k];
+    y[i] = (y[i] - (s0 + s1)) / Ri[i];
+  }
+}
+
+// r <- R^-1 r, R (q x q) upper triangular, by back substitution in axpy form down its columns.
+WALK_QP_BODY void backSubstituteBody(int q, const double* __restrict R, long ld,
+                                     double* __restrict r) {
+  for (int i = q - 1; i >= 0; --i) {
+    const double* Ri = R + i * ld;
+    const double ri = r[i] / Ri[i];
+    r[i] = ri;
+    for (int k = 0; k < i; ++k) r[k] -= ri * Ri[k];
+  }
+}
+
+using ConstMatMap = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
+
+#ifdef WALK_QP_X86_DISPATCH
+WALK_QP_AVX2 void gemvNAvx2(int rows, int cols, const double* __restrict A, long ld,
+                            const double* __restrict x, double* __restrict y) {
+  const int r4 = rows & ~3;
+  for (int i = 0; i < rows; ++i) y[i] = 0.0;
+  int j = 0;
+  for (; j + 4 <= cols; j += 4) {
+    const double* a0 = A + j * ld;
+    const double* a1 = a0 + ld;
+    const double* a2 = a1 + ld;
+    const double* a3 = a2 + ld;
+    const __m256d x0 = _mm256_set1_pd(x[j]), x1 = _mm256_set1_pd(x[j + 1]);
+    const __m256d x2 = _mm256_set1_pd(x[j + 2]), x3 = _mm256_set1_pd(x[j + 3]);
+    for (int i = 0; i < r4; i += 4) {
+      __m256d acc = _mm256_loadu_pd(y + i);
+      acc = _mm256_fmadd_pd(x0, _mm256_loadu_pd(a0 + i), acc);
+      acc = _mm256_fmadd_pd(x1, _mm256_loadu_pd(a1 + i), acc);
+      acc = _mm256_fmadd_pd(x2, _mm256_loadu_pd(a2 + i), acc);
+      acc = _mm256_fmadd_pd(x3, _mm256_loadu_pd(a3 + i), acc);
+      _mm256_storeu_pd(y + i, acc);
+    }
+    for (int i = r4; i < rows; ++i) {
+      y[i] += (x[j] * a0[i] + x[j + 1] * a1[i]) + (x[j + 2] * a2[i] + x[j + 3] * a3[i]);
+    }
+  }
+  for (; j < cols; ++j) {
+    const double* a0 = A + j * ld;
+    const __m256d x0 = _mm256_set1_pd(x[j]);
+    for (int i = 0; i < r4; i += 4) {
+      _mm256_storeu_pd(y + i, _mm256_fmadd_pd(x0, _mm256_loadu_pd(a0 + i), _mm256_loadu_pd(y + i)));
+    }
+    for (int i = r4; i < rows; ++i) y[i] += x[j] * a0[i];
+  }
+}
+WALK_QP_AVX2 void gemvTAvx2(int rows, int cols, const double* __restrict A, long ld,
+                            const double* __restrict x, double* __restrict y) {
+  const int r4 = rows & ~3;
+  int j = 0;
+  for (; j + 4 <= cols; j += 4) {
+    const double* a0 = A + j * ld;
+    const double* a1 = a0 + ld;
+    const double* a2 = a1 + ld;
+    const double* a3 = a2 + ld;
+    __m256d s0 = _mm256_setzero_pd(), s1 = s0, s2 = s0, s3 = s0;
+    for (int i = 0; i < r4; i += 4) {
+      const __m256d xv = _mm256_loadu_pd(x + i);
+      s0 = _mm256_fmadd_pd(_mm256_loadu_pd(a0 + i), xv, s0);
+      s1 = _mm256_fmadd_pd(_mm256_loadu_pd(a1 + i), xv, s1);
+      s2 = _mm256_fmadd_pd(_mm256_loadu_pd(a2 + i), xv, s2);
+      s3 = _mm256_fmadd_pd(_mm256_loadu_pd(a3 + i), xv, s3);
+    }
+    // Horizontal sums of the four accumulators into one vector (t0, t1, t2, t3).
+    const __m256d h01 = _mm256_hadd_pd(s0, s1);  // s0[0]+s0[1], s1[0]+s1[1], s0[2]+s0[3], ...
+    const __m256d h23 = _mm256_hadd_pd(s2, s3);
+    const __m256d lo = _mm256_permute2f128_pd(h01, h23, 0x20);
+    const __m256d hi = _mm256_permute2f128_pd(h01, h23, 0x31);
+    __m256d t = _mm256_add_pd(lo, hi);
+    if (r4 < rows) {
+      double tail[4] = {0.0, 0.0, 0.0, 0.0};
+      for (int i = r4; i < rows; ++i) {
+        tail[0] += a0[i] * x[i];
+        tail[1] += a1[i] * x[i];
+        tail[2] += a2[i] * x[i];
+        tail[3] += a3[i] * x[i];
+      }
+      t = _mm256_add_pd(t, _mm256_loadu_pd(tail));
+    }
+    _mm256_storeu_pd(y + j, t);
+  }
+  for (; j < cols; ++j) {
+    const double* a0 = A + j * ld;
+    __m256d s0 = _mm256_setzero_pd();
+    for (int i = 0; i < r4; i += 4)
+      s0 = _mm256_fmadd_pd(_mm256_loadu_pd(a0 + i), _mm256_loadu_pd(x + i), s0);
+    double lanes[4];
+    _mm256_storeu_pd(lanes, s0);
+    double t0 = (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
+    for (int i = r4; i < rows; ++i) t0 += a0[i] * x[i];
+    y[j] = t0;
+  }
+}
+WALK_QP_AVX2 void rank1UpdateAvx2(int rows, int cols, double* A, long ld, const double* t,
+                                  const double* s, double scale) {
+  rank1UpdateBody(rows, cols, A, ld, t, s, scale);
+}
+WALK_QP_AVX2 void rotateColumnsAvx2(int rows, double* a0, double* a1, double c, double s) {
+  rotateColumnsBody(rows, a0, a1, c, s);
+}
+WALK_QP_AVX2 void forwardSubstituteTransposedAvx2(int q, const double* R, long ld, double* y) {
+  forwardSubstituteTransposedBody(q, R, ld, y);
+}
+WALK_QP_AVX2 void backSubstituteAvx2(int q, const double* R, long ld, double* r) {
+  backSubstituteBody(q, R, ld, r);
+}
+#define WALK_QP_DISPATCH(call) \
+  if (kAvx2Fma) {              \
+    call;                      \
+    return;                    \
+  }
+#else
+#define WALK_QP_DISPATCH(call)
+#endif
+
+// y = A x, A (rows x cols); y must not overlap A or x.
+void gemvN(int rows, int cols, const double* A, long ld, const double* x, double* y) {
+  WALK_QP_DISPATCH(gemvNAvx2(rows, cols, A, ld, x, y))
+  Eigen::Map<Eigen::VectorXd>(y, rows).noalias() =
+    ConstMatMap(A, rows, cols, Eigen::OuterStride<>(ld)) *
+      Eigen::Map<const Eigen::VectorXd>(x, cols);
+}
+// y = A' x, A (rows x cols); y must not overlap A or x.
+void gemvT(int rows, int cols, const double* A, long ld, const double* x, double* y) {
+  WALK_QP_DISPATCH(gemvTAvx2(rows, cols, A, ld, x, y))
+  Eigen::Map<Eigen::VectorXd>(y, cols).noalias() =
+      ConstMatMap(A, rows, cols, Eigen::OuterStride<>(ld)).transpose() *
+      Eigen::Map<const Eigen::VectorXd>(x, rows);
+}
+void rank1Update(int rows, int cols, double* A, long ld, const double* t, const double* s,
+                 double scale) {
+  WALK_QP_DISPATCH(rank1UpdateAvx2(rows, cols, A, ld, t, s, scale))
+  rank1UpdateBody(rows, cols, A, ld, t, s, scale);
+}
+void rotateColumns(int rows, double* a0, double* a1, double c, double s) {
+  WALK_QP_DISPATCH(rotateColumnsAvx2(rows, a0, a1, c, s))
+  rotateColumnsBody(rows, a0, a1, c, s);
+}
+void forwardSubstituteTransposed(int q, const double* R, long ld, double* y) {
+  WALK_QP_DISPATCH(forwardSubstituteTransposedAvx2(q, R, ld, y))
+  forwardSubstituteTransposedBody(q, R, ld, y);
+}
+void backSubstitute(int q, const double* R, long ld, double* r) {
+  WALK_QP_DISPATCH(backSubstituteAvx2(q, R, ld, r))
+  backSubstituteBody(q, R, ld, r);
+}
 }  // namespace
 
 // Constraint identifiers: id in [0, m) is row id of C, id in [m, m + n) is the bound of variable
@@ -52,6 +272,7 @@ struct ActiveSetQpSolver::Workspace {
         prev_id(nmax),
         prev_sign(nmax),
         hh(nmax),
+        crow(nmax),
         H_cached(nmax, nmax),
         J_cached(nmax, nmax),
         C_cached(mmax, nmax) {}
@@ -82,6 +303,7 @@ struct ActiveSetQpSolver::Workspace {
   Eigen::VectorXi prev_id;    // (nmax) active set of the previous solve
   Eigen::VectorXi prev_sign;  // (nmax)
   Eigen::VectorXd hh;         // (nmax) Householder scratch J2 v
+  Eigen::VectorXd crow;       // (nmax) a dense row of C, contiguous
   int prev_q = 0;
   int prev_n = -1;
   int prev_m = -1;
@@ -165,7 +387,7 @@ class GoldfarbIdnani {
         w_.cx[j] = v;
       }
     } else {
-      w_.cx.head(m_).noalias() = p_.C * w_.x.head(n_);
+      gemvN(m_, n_, p_.C.data(), p_.C.outerStride(), w_.x.data(), w_.cx.data());
     }
   }
 
@@ -285,26 +507,21 @@ double GoldfarbIdnani::directions(int id, int a, bool steps) {
         d.noalias() += w_.row_value[id * kSparseRow + e] * J.row(w_.row_index[id * kSparseRow + e]).transpose();
       }
     } else {
-      d.noalias() = J.transpose() * p_.C.row(id).transpose();
+      // d = J' c with c copied to contiguous storage.
+      w_.crow.head(n_) = p_.C.row(id).transpose();
+      gemvT(n_, n_, w_.J.data(), w_.J.outerStride(), w_.crow.data(), w_.d.data());
     }
   } else {
     d = J.row(id - m_).transpose();
   }
   if (a < 0) d = -d;
   const int nf = n_ - q_;
-  if (steps) w_.z.head(n_).noalias() = J.rightCols(nf) * d.tail(nf);
+  const Eigen::Index ldj = w_.J.outerStride();
+  if (steps) gemvN(n_, nf, w_.J.data() + q_ * ldj, ldj, w_.d.data() + q_, w_.z.data());
   if (steps && q_ > 0) {
-    // r = R^-1 d1 by back substitution in axpy form down the columns of R.
-    double* r = w_.r.data();
-    for (int i = 0; i < q_; ++i) r[i] = w_.d[i];
-    const double* R = w_.R.data();
-    const Eigen::Index ld = w_.R.outerStride();
-    for (int i = q_ - 1; i >= 0; --i) {
-      const double* Ri = R + i * ld;
-      const double ri = r[i] / Ri[i];
-      r[i] = ri;
-      for (int k = 0; k < i; ++k) r[k] -= ri * Ri[k];
-    }
+    // r = R^-1 d1.
+    for (int i = 0; i < q_; ++i) w_.r[i] = w_.d[i];
+    backSubstitute(q_, w_.R.data(), w_.R.outerStride(), w_.r.data());
   }
   const double d2 = d.tail(nf).squaredNorm();
   const double dd = d.squaredNorm();
@@ -328,12 +545,13 @@ void GoldfarbIdnani::addToActiveSet(int id, int a, bool equality, bool z_current
       auto tmp = w_.hh.head(n_);
       // J2 v = J2 d2 - beta J2 e_1 = z - beta J(:, q) when z = J2 d2 is current (saves a
       // product with J2).
+      const Eigen::Index ldj = w_.J.outerStride();
       if (z_current) {
         tmp = w_.z.head(n_) - beta * w_.J.col(q_).head(n_);
       } else {
-        tmp.noalias() = J2 * v;
+        gemvN(n_, nf, J2.data(), ldj, v.data(), tmp.data());
       }
-      J2.noalias() -= (2.0 / vtv) * tmp * v.transpose();
+      rank1Update(n_, nf, J2.data(), ldj, tmp.data(), v.data(), 2.0 / vtv);
     }
     w_.d[q_] = beta;
     v.tail(nf - 1).setZero();
@@ -375,34 +593,24 @@ void GoldfarbIdnani::dropFromActiveSet(int k) {
       w_.R(j, col) = c * t0 + s * t1;
       w_.R(j + 1, col) = c * t1 - s * t0;
     }
-    double* a0 = w_.J.col(j).data();
-    double* a1 = w_.J.col(j + 1).data();
-    for (int i = 0; i < n_; ++i) {
-      const double t0 = a0[i];
-      const double t1 = a1[i];
-      a0[i] = c * t0 + s * t1;
-      a1[i] = c * t1 - s * t0;
-    }
+    rotateColumns(n_, w_.J.col(j).data(), w_.J.col(j + 1).data(), c, s);
   }
   --q_;
 }
 
 void GoldfarbIdnani::refineOnActiveSet() {
   // x = J1 R^-T b_A - J2 J2' g and u = R^-1 (R^-T b_A + J1' g) (J'HJ = I).
-  auto J = w_.J.topLeftCorner(n_, n_);
+  const Eigen::Index ldj = w_.J.outerStride();
   auto jtg = w_.jtg.head(n_);
-  jtg.noalias() = J.transpose() * p_.g;
+  gemvT(n_, n_, w_.J.data(), ldj, p_.g.data(), jtg.data());
   auto y = w_.y.head(n_);
   for (int k = 0; k < q_; ++k) y[k] = rhs(w_.active_id[k], w_.active_sign[k]);
-  if (q_ > 0) {
-    w_.R.topLeftCorner(q_, q_).transpose().template triangularView<Eigen::Lower>().solveInPlace(
-        y.head(q_));
-  }
+  forwardSubstituteTransposed(q_, w_.R.data(), w_.R.outerStride(), y.data());
   y.tail(n_ - q_) = -jtg.tail(n_ - q_);
-  w_.x.head(n_).noalias() = J * y;
+  gemvN(n_, n_, w_.J.data(), ldj, y.data(), w_.x.data());
   if (q_ > 0) {
     w_.u.head(q_) = y.head(q_) + jtg.head(q_);
-    w_.R.topLeftCorner(q_, q_).template triangularView<Eigen::Upper>().solveInPlace(w_.u.head(q_));
+    backSubstitute(q_, w_.R.data(), w_.R.outerStride(), w_.u.data());
   }
   solved_on_active_ = true;
 }
@@ -425,37 +633,68 @@ void GoldfarbIdnani::dropNegativeMultipliers() {
 }
 
 void GoldfarbIdnani::iterativeRefinement() {
-  auto J = w_.J.topLeftCorner(n_, n_);
+  const Eigen::Index ldj = w_.J.outerStride();
   auto x = w_.x.head(n_);
   auto r1 = w_.hx.head(n_);
   auto y = w_.y.head(n_);
   auto jtr = w_.jtg.head(n_);
+  auto dx = w_.hh.head(n_);
   // r1 = H x + g - N u, with N u = sum_k u_k a_k n_k; y(0:q) = -(N'x - b_A).
-  r1.noalias() = p_.H * x;
+  gemvN(n_, n_, p_.H.data(), p_.H.outerStride(), x.data(), r1.data());
   r1 += p_.g;
+  // Many dense active rows: N u and N'x through two contiguous products with all of C (cx as
+  // scratch for the row weights, then C x); otherwise row by row (sparse rows by their entries).
+  int dense_active = 0;
+  for (int k = 0; k < q_; ++k) {
+    const int id = w_.active_id[k];
+    dense_active += id < m_ && w_.row_nnz[id] < 0;
+  }
+  const bool full = 8 * dense_active >= m_ && dense_active > 0;
+  if (full) {
+    auto weights = w_.cx.head(m_);
+    weights.setZero();
+    for (int k = 0; k < q_; ++k) {
+      const int id = w_.active_id[k];
+      if (id < m_) weights[id] = w_.active_sign[k] * w_.u[k];
+    }
+    gemvT(m_, n_, p_.C.data(), p_.C.outerStride(), weights.data(), dx.data());
+    r1 -= dx;
+    gemvN(m_, n_, p_.C.data(), p_.C.outerStride(), x.data(), w_.cx.data());
+  }
   for (int k = 0; k < q_; ++k) {
     const int id = w_.active_id[k];
     const int a = w_.active_sign[k];
     const double ua = a * w_.u[k];
     if (id < m_) {
-      r1.noalias() -= ua * p_.C.row(id).transpose();
-      y[k] = rhs(id, a) - a * p_.C.row(id).dot(x);
+      if (full) {
+        y[k] = rhs(id, a) - a * w_.cx[id];
+      } else if (w_.row_nnz[id] >= 0) {
+        double v = 0.0;
+        for (int e = 0; e < w_.row_nnz[id]; ++e) {
+          const int col = w_.row_index[id * kSparseRow + e];
+          const double c = w_.row_value[id * kSparseRow + e];
+          r1[col] -= ua * c;
+          v += c * x[col];
+        }
+        y[k] = rhs(id, a) - a * v;
+      } else {
+        r1.noalias() -= ua * p_.C.row(id).transpose();
+        y[k] = rhs(id, a) - a * p_.C.row(id).dot(x);
+      }
     } else {
       r1[id - m_] -= ua;
       y[k] = rhs(id, a) - a * x[id - m_];
     }
   }
   // Correction: dx = J1 R^-T (-r2) - J2 J2' r1, du = R^-1 (R^-T (-r2) + J1' r1).
-  jtr.noalias() = J.transpose() * r1;
-  if (q_ > 0) {
-    w_.R.topLeftCorner(q_, q_).transpose().template triangularView<Eigen::Lower>().solveInPlace(
-        y.head(q_));
-  }
+  gemvT(n_, n_, w_.J.data(), ldj, r1.data(), jtr.data());
+  forwardSubstituteTransposed(q_, w_.R.data(), w_.R.outerStride(), y.data());
   y.tail(n_ - q_) = -jtr.tail(n_ - q_);
-  x.noalias() += J * y;
+  gemvN(n_, n_, w_.J.data(), ldj, y.data(), dx.data());
+  x += dx;
   if (q_ > 0) {
     y.head(q_) += jtr.head(q_);
-    w_.R.topLeftCorner(q_, q_).template triangularView<Eigen::Upper>().solveInPlace(y.head(q_));
+    backSubstitute(q_, w_.R.data(), w_.R.outerStride(), y.data());
     w_.u.head(q_) += y.head(q_);
   }
 }
@@ -500,8 +739,9 @@ QpStatus GoldfarbIdnani::run(QpResult& result, bool warm_start, bool h_same, boo
     dropNegativeMultipliers();
   } else {
     // Unconstrained minimum x = -J J' g.
-    w_.y.head(n_).noalias() = w_.J.topLeftCorner(n_, n_).transpose() * p_.g;
-    x.noalias() = -w_.J.topLeftCorner(n_, n_) * w_.y.head(n_);
+    gemvT(n_, n_, w_.J.data(), w_.J.outerStride(), p_.g.data(), w_.y.data());
+    gemvN(n_, n_, w_.J.data(), w_.J.outerStride(), w_.y.data(), x.data());
+    x = -x;
 
     // Equalities first: full steps onto each, keeping stationarity H x + g = N u.
     for (int id = 0; id < m_ + n_; ++id) {
@@ -688,14 +928,16 @@ void GoldfarbIdnani::finish(QpResult& result, QpStatus status) {
 
   // Objective, stationarity residual and primal violation.
   auto hx = w_.hx.head(n_);
-  hx.noalias() = p_.H * x;
+  gemvN(n_, n_, p_.H.data(), p_.H.outerStride(), x.data(), hx.data());
   result.objective = 0.5 * x.dot(hx) + p_.g.dot(x);
   hx += p_.g;
   hx += result.y_bounds;
   double viol = 0.0;
   if (m_ > 0) {
-    hx.noalias() += p_.C.transpose() * result.y_constraints;
-    w_.cx.head(m_).noalias() = p_.C * x;
+    auto cty = w_.hh.head(n_);
+    gemvT(m_, n_, p_.C.data(), p_.C.outerStride(), result.y_constraints.data(), cty.data());
+    hx += cty;
+    gemvN(m_, n_, p_.C.data(), p_.C.outerStride(), x.data(), w_.cx.data());
     for (int j = 0; j < m_; ++j) {
       viol = std::max(viol, std::max(p_.lb[j] - w_.cx[j], w_.cx[j] - p_.ub[j]));
     }
