@@ -105,6 +105,27 @@ WALK_QP_BODY void backSubstituteBody(int q, const double* __restrict R, long ld,
 
 using ConstMatMap = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
 
+// Pricing: among the k entries with state 0 and violation v = max(lo - val, val - hi) > tol,
+// the one with the largest v * scale (scale == nullptr: 1) if above best; updates best and
+// returns its index, -1 if none. With lo < hi at most one side is violated.
+int mostViolated(int k, const double* __restrict lo, const double* __restrict hi,
+                 const double* __restrict val, const double* __restrict scale,
+                 const int* __restrict state, double tol, double& best) {
+  int arg = -1;
+  double b = best;
+  for (int j = 0; j < k; ++j) {
+    const double v = std::max(lo[j] - val[j], val[j] - hi[j]);
+    const double sv = scale != nullptr ? v * scale[j] : v;
+    const double score = state[j] == 0 && v > tol ? sv : 0.0;
+    if (score > b) {
+      b = score;
+      arg = j;
+    }
+  }
+  best = b;
+  return arg;
+}
+
 #ifdef WALK_QP_X86_DISPATCH
 WALK_QP_AVX2 void gemvNAvx2(int rows, int cols, const double* __restrict A, long ld,
                             const double* __restrict x, double* __restrict y) {
@@ -795,33 +816,17 @@ QpStatus GoldfarbIdnani::run(QpResult& result, bool warm_start, bool h_same, boo
     int p = -1;
     int pa = 0;
     double best = 0.0;
-    for (int j = 0; j < m_; ++j) {
-      if (state[j] != qp_active::kInactive) continue;
-      const double v_lo = p_.lb[j] - w_.cx[j];
-      const double v_hi = w_.cx[j] - p_.ub[j];
-      if (v_lo > tol && v_lo * w_.row_scale[j] > best) {
-        best = v_lo * w_.row_scale[j];
-        p = j;
-        pa = +1;
-      } else if (v_hi > tol && v_hi * w_.row_scale[j] > best) {
-        best = v_hi * w_.row_scale[j];
-        p = j;
-        pa = -1;
-      }
-    }
-    for (int i = 0; i < n_; ++i) {
-      if (state[m_ + i] != qp_active::kInactive) continue;
-      const double v_lo = p_.lx[i] - x[i];
-      const double v_hi = x[i] - p_.ux[i];
-      if (v_lo > tol && v_lo > best) {
-        best = v_lo;
-        p = m_ + i;
-        pa = +1;
-      } else if (v_hi > tol && v_hi > best) {
-        best = v_hi;
-        p = m_ + i;
-        pa = -1;
-      }
+    const int row = m_ > 0 ? mostViolated(m_, p_.lb.data(), p_.ub.data(), w_.cx.data(),
+                                          w_.row_scale.data(), state.data(), tol, best)
+                           : -1;
+    const int bound = mostViolated(n_, p_.lx.data(), p_.ux.data(), x.data(), nullptr,
+                                   state.data() + m_, tol, best);
+    if (bound >= 0) {
+      p = m_ + bound;
+      pa = p_.lx[bound] - x[bound] > tol ? +1 : -1;
+    } else if (row >= 0) {
+      p = row;
+      pa = p_.lb[row] - w_.cx[row] > tol ? +1 : -1;
     }
     if (p < 0) break;  // primal feasible: optimal
 
