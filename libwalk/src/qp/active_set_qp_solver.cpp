@@ -93,11 +93,14 @@ WALK_QP_BODY void forwardSubstituteTransposedBody(int q, const double* __restric
 }
 
 // r <- R^-1 r, R (q x q) upper triangular, by back substitution in axpy form down its columns.
+// The reciprocals of the diagonal go first into inv (q entries; independent divisions), so
+// that the chain of dependent steps multiplies.
 WALK_QP_BODY void backSubstituteBody(int q, const double* __restrict R, long ld,
-                                     double* __restrict r) {
+                                     double* __restrict r, double* __restrict inv) {
+  for (int i = 0; i < q; ++i) inv[i] = 1.0 / R[i * ld + i];
   for (int i = q - 1; i >= 0; --i) {
     const double* Ri = R + i * ld;
-    const double ri = r[i] / Ri[i];
+    const double ri = r[i] * inv[i];
     r[i] = ri;
     for (int k = 0; k < i; ++k) r[k] -= ri * Ri[k];
   }
@@ -217,8 +220,22 @@ WALK_QP_AVX2 void rotateColumnsAvx2(int rows, double* a0, double* a1, double c, 
 WALK_QP_AVX2 void forwardSubstituteTransposedAvx2(int q, const double* R, long ld, double* y) {
   forwardSubstituteTransposedBody(q, R, ld, y);
 }
-WALK_QP_AVX2 void backSubstituteAvx2(int q, const double* R, long ld, double* r) {
-  backSubstituteBody(q, R, ld, r);
+WALK_QP_AVX2 void backSubstituteAvx2(int q, const double* __restrict R, long ld,
+                                     double* __restrict r, double* __restrict inv) {
+  // The axpy of column i on r(0:i) four entries at a time from the top (short columns: no
+  // alignment peeling), the rest one by one.
+  for (int i = 0; i < q; ++i) inv[i] = 1.0 / R[i * ld + i];
+  for (int i = q - 1; i >= 0; --i) {
+    const double* Ri = R + i * ld;
+    const double ri = r[i] * inv[i];
+    r[i] = ri;
+    const __m256d rv = _mm256_set1_pd(ri);
+    const int i4 = i & ~3;
+    for (int k = 0; k < i4; k += 4) {
+      _mm256_storeu_pd(r + k, _mm256_fnmadd_pd(rv, _mm256_loadu_pd(Ri + k), _mm256_loadu_pd(r + k)));
+    }
+    for (int k = i4; k < i; ++k) r[k] -= ri * Ri[k];
+  }
 }
 #define WALK_QP_DISPATCH(call) \
   if (kAvx2Fma) {              \
@@ -256,9 +273,9 @@ void forwardSubstituteTransposed(int q, const double* R, long ld, double* y) {
   WALK_QP_DISPATCH(forwardSubstituteTransposedAvx2(q, R, ld, y))
   forwardSubstituteTransposedBody(q, R, ld, y);
 }
-void backSubstitute(int q, const double* R, long ld, double* r) {
-  WALK_QP_DISPATCH(backSubstituteAvx2(q, R, ld, r))
-  backSubstituteBody(q, R, ld, r);
+void backSubstitute(int q, const double* R, long ld, double* r, double* inv) {
+  WALK_QP_DISPATCH(backSubstituteAvx2(q, R, ld, r, inv))
+  backSubstituteBody(q, R, ld, r, inv);
 }
 }  // namespace
 
@@ -294,6 +311,7 @@ struct ActiveSetQpSolver::Workspace {
         prev_sign(nmax),
         hh(nmax),
         crow(nmax),
+        rinv(nmax),
         H_cached(nmax, nmax),
         J_cached(nmax, nmax),
         C_cached(mmax, nmax) {}
@@ -325,6 +343,7 @@ struct ActiveSetQpSolver::Workspace {
   Eigen::VectorXi prev_sign;  // (nmax)
   Eigen::VectorXd hh;         // (nmax) Householder scratch J2 v
   Eigen::VectorXd crow;       // (nmax) a dense row of C, contiguous
+  Eigen::VectorXd rinv;       // (nmax) scratch: reciprocals of R's diagonal
   int prev_q = 0;
   int prev_n = -1;
   int prev_m = -1;
@@ -542,7 +561,7 @@ double GoldfarbIdnani::directions(int id, int a, bool steps) {
   if (steps && q_ > 0) {
     // r = R^-1 d1.
     for (int i = 0; i < q_; ++i) w_.r[i] = w_.d[i];
-    backSubstitute(q_, w_.R.data(), w_.R.outerStride(), w_.r.data());
+    backSubstitute(q_, w_.R.data(), w_.R.outerStride(), w_.r.data(), w_.rinv.data());
   }
   const double d2 = d.tail(nf).squaredNorm();
   const double dd = d.squaredNorm();
@@ -631,7 +650,7 @@ void GoldfarbIdnani::refineOnActiveSet() {
   gemvN(n_, n_, w_.J.data(), ldj, y.data(), w_.x.data());
   if (q_ > 0) {
     w_.u.head(q_) = y.head(q_) + jtg.head(q_);
-    backSubstitute(q_, w_.R.data(), w_.R.outerStride(), w_.u.data());
+    backSubstitute(q_, w_.R.data(), w_.R.outerStride(), w_.u.data(), w_.rinv.data());
   }
   solved_on_active_ = true;
 }
@@ -715,7 +734,7 @@ void GoldfarbIdnani::iterativeRefinement() {
   x += dx;
   if (q_ > 0) {
     y.head(q_) += jtr.head(q_);
-    backSubstitute(q_, w_.R.data(), w_.R.outerStride(), y.data());
+    backSubstitute(q_, w_.R.data(), w_.R.outerStride(), y.data(), w_.rinv.data());
     w_.u.head(q_) += y.head(q_);
   }
 }
