@@ -260,6 +260,45 @@ void gemvT(int rows, int cols, const double* A, long ld, const double* x, double
       ConstMatMap(A, rows, cols, Eigen::OuterStride<>(ld)).transpose() *
       Eigen::Map<const Eigen::VectorXd>(x, rows);
 }
+#ifdef WALK_QP_X86_DISPATCH
+WALK_QP_AVX2 void sgemvNAvx2(int rows, int cols, const float* __restrict A, long ld,
+                             const float* __restrict x, float* __restrict y) {
+  const int r8 = rows & ~7;
+  for (int i = 0; i < rows; ++i) y[i] = 0.0f;
+  int j = 0;
+  for (; j + 4 <= cols; j += 4) {
+    const float* a0 = A + j * ld;
+    const float* a1 = a0 + ld;
+    const float* a2 = a1 + ld;
+    const float* a3 = a2 + ld;
+    const __m256 x0 = _mm256_set1_ps(x[j]), x1 = _mm256_set1_ps(x[j + 1]);
+    const __m256 x2 = _mm256_set1_ps(x[j + 2]), x3 = _mm256_set1_ps(x[j + 3]);
+    for (int i = 0; i < r8; i += 8) {
+      __m256 acc = _mm256_loadu_ps(y + i);
+      acc = _mm256_fmadd_ps(x0, _mm256_loadu_ps(a0 + i), acc);
+      acc = _mm256_fmadd_ps(x1, _mm256_loadu_ps(a1 + i), acc);
+      acc = _mm256_fmadd_ps(x2, _mm256_loadu_ps(a2 + i), acc);
+      acc = _mm256_fmadd_ps(x3, _mm256_loadu_ps(a3 + i), acc);
+      _mm256_storeu_ps(y + i, acc);
+    }
+    for (int i = r8; i < rows; ++i) {
+      y[i] += (x[j] * a0[i] + x[j + 1] * a1[i]) + (x[j + 2] * a2[i] + x[j + 3] * a3[i]);
+    }
+  }
+  for (; j < cols; ++j) {
+    const float* a0 = A + j * ld;
+    for (int i = 0; i < rows; ++i) y[i] += x[j] * a0[i];
+  }
+}
+#endif
+// y = A x in single precision, A (rows x cols).
+void sgemvN(int rows, int cols, const float* A, long ld, const float* x, float* y) {
+  WALK_QP_DISPATCH(sgemvNAvx2(rows, cols, A, ld, x, y))
+  Eigen::Map<Eigen::VectorXf>(y, rows).noalias() =
+      Eigen::Map<const Eigen::MatrixXf, 0, Eigen::OuterStride<>>(A, rows, cols,
+                                                                 Eigen::OuterStride<>(ld)) *
+      Eigen::Map<const Eigen::VectorXf>(x, cols);
+}
 void rank1Update(int rows, int cols, double* A, long ld, const double* t, const double* s,
                  double scale) {
   WALK_QP_DISPATCH(rank1UpdateAvx2(rows, cols, A, ld, t, s, scale))
@@ -314,7 +353,10 @@ struct ActiveSetQpSolver::Workspace {
         rinv(nmax),
         H_cached(nmax, nmax),
         J_cached(nmax, nmax),
-        C_cached(mmax, nmax) {}
+        C_cached(mmax, nmax),
+        Cf(mmax, nmax),
+        xf(nmax),
+        cxf(mmax) {}
 
   Eigen::MatrixXd L;  // (nmax x nmax) Cholesky factor of H, lower triangle
   Eigen::MatrixXd J;  // (nmax x nmax) L^-T Q: first q columns span the active normals
@@ -353,6 +395,13 @@ struct ActiveSetQpSolver::Workspace {
   // C of the last row analysis (row_scale, row_nnz, row_index, row_value), kept only with
   // reuse_factorization; its size (cached_cm x cached_cn), -1 for none.
   Eigen::MatrixXd C_cached;  // (mmax x nmax)
+  // C in single precision for a first, approximate pricing in larger cold solves with a dense
+  // row (built on first use after the row analysis); its choice is confirmed on the data,
+  // optimality always decided on the exact C x.
+  Eigen::MatrixXf Cf;   // (mmax x nmax)
+  Eigen::VectorXf xf;   // (nmax)
+  Eigen::VectorXf cxf;  // (mmax)
+  bool cf_valid = false;  // Cf holds the current C
   int cached_cm = -1;
   int cached_cn = -1;
   // Hot start: after an optimal (or iteration-limited) solve, J, R and active_id / active_sign /
@@ -369,6 +418,8 @@ struct ActiveSetQpSolver::Workspace {
 namespace {
 
 constexpr int kRedundantEquality = 3;
+// Approximate (single precision) pricing from this size m n on (see the main loop).
+constexpr int kApproxPricingSize = 2048;
 // Consecutive hot starts before the factors are rebuilt from the factor of H.
 constexpr int kHotRefresh = 64;
 
@@ -416,6 +467,12 @@ class GoldfarbIdnani {
   // same factors. Recovers accuracy lost to an ill-conditioned H.
   void iterativeRefinement();
   void finish(QpResult& result, QpStatus status);
+  // cx ~ C x in single precision (some row dense).
+  void computeCxApprox() {
+    w_.xf.head(n_) = w_.x.head(n_).cast<float>();
+    sgemvN(m_, n_, w_.Cf.data(), w_.Cf.outerStride(), w_.xf.data(), w_.cxf.data());
+    w_.cx.head(m_) = w_.cxf.head(m_).cast<double>();
+  }
   // cx = C x, by the sparse rows if every row is sparse.
   void computeCx() {
     if (w_.all_rows_sparse) {
@@ -511,6 +568,7 @@ void GoldfarbIdnani::analyseRows() {
     w_.row_scale[j] = sq > 0.0 ? 1.0 / std::sqrt(sq) : 0.0;
   }
   w_.all_rows_sparse = all_sparse;
+  w_.cf_valid = false;
   if (s_.reuse_factorization) {
     w_.C_cached.topLeftCorner(m_, n_) = p_.C;
     w_.cached_cm = m_;
@@ -746,6 +804,7 @@ QpStatus GoldfarbIdnani::run(QpResult& result, bool warm_start, bool h_same, boo
   const double tol = s_.tolerance;
 
   const bool hot = warm_start && hotStartPossible(h_same, c_same);
+  bool warm_added = false;  // the warm start below re-added the previous active set
   hot_ = hot;
   w_.hot_valid = false;
   w_.hot_count = hot ? w_.hot_count + 1 : 0;
@@ -811,6 +870,7 @@ QpStatus GoldfarbIdnani::run(QpResult& result, bool warm_start, bool h_same, boo
     // factorisation only; x and u then follow from the equality-constrained problem on the
     // active set), then constraints with a negative multiplier dropped until dual feasible.
     if (warm_start && w_.prev_n == n_ && w_.prev_m == m_) {
+      warm_added = true;
       int added = 0;
       for (int k = 0; k < w_.prev_q && q_ < n_; ++k) {
         const int id = w_.prev_id[k];
@@ -829,23 +889,42 @@ QpStatus GoldfarbIdnani::run(QpResult& result, bool warm_start, bool h_same, boo
   }
 
   // Main loop of the dual method.
+  const bool approx_pricing = !hot && !warm_added && m_ > 0 && !w_.all_rows_sparse &&
+                              m_ * n_ >= kApproxPricingSize;
+  if (approx_pricing && !w_.cf_valid) {
+    w_.Cf.topLeftCorner(m_, n_) = p_.C.cast<float>();
+    w_.cf_valid = true;
+  }
   for (;;) {
     // Step 1: the most violated constraint (violation scaled by the row norm for the choice).
-    if (m_ > 0) computeCx();
+    // For a larger cold solve with a dense row, first on C x in single precision: a choice
+    // confirmed on the data is taken, otherwise (or when that finds nothing) the choice is made
+    // on the exact C x. (Not for hot and warm starts, which need few pricings.)
     int p = -1;
     int pa = 0;
-    double best = 0.0;
-    const int row = m_ > 0 ? mostViolated(m_, p_.lb.data(), p_.ub.data(), w_.cx.data(),
-                                          w_.row_scale.data(), state.data(), tol, best)
-                           : -1;
-    const int bound = mostViolated(n_, p_.lx.data(), p_.ux.data(), x.data(), nullptr,
-                                   state.data() + m_, tol, best);
-    if (bound >= 0) {
-      p = m_ + bound;
-      pa = p_.lx[bound] - x[bound] > tol ? +1 : -1;
-    } else if (row >= 0) {
-      p = row;
-      pa = p_.lb[row] - w_.cx[row] > tol ? +1 : -1;
+    for (bool approx = approx_pricing;; approx = false) {
+      if (m_ > 0) {
+        if (approx) {
+          computeCxApprox();
+        } else {
+          computeCx();
+        }
+      }
+      p = -1;
+      double best = 0.0;
+      const int row = m_ > 0 ? mostViolated(m_, p_.lb.data(), p_.ub.data(), w_.cx.data(),
+                                            w_.row_scale.data(), state.data(), tol, best)
+                             : -1;
+      const int bound = mostViolated(n_, p_.lx.data(), p_.ux.data(), x.data(), nullptr,
+                                     state.data() + m_, tol, best);
+      if (bound >= 0) {
+        p = m_ + bound;
+        pa = p_.lx[bound] - x[bound] > tol ? +1 : -1;
+      } else if (row >= 0) {
+        p = row;
+        pa = p_.lb[row] - w_.cx[row] > tol ? +1 : -1;
+      }
+      if (!approx || (p >= 0 && rhs(p, pa) - rowValue(p, pa) > tol)) break;
     }
     if (p < 0) break;  // primal feasible: optimal
 
