@@ -34,9 +34,10 @@ std::optional<walk::sim::Posture> postures(const std::string& name, const std::s
 }
 
 // solver: the scenario's own (QuickStep) or the exact Dantzig LCP; log: CSV on (the goal's
-// setting) or off (what the physics, sensors and controller alone cost).
+// setting, numbers with the scenario's digits), on with exact shortest round-trip numbers
+// (log.digits 0), or off (what the physics, sensors and controller alone cost).
 enum class Solver { Scenario, Dantzig };
-enum class Log { On, Off };
+enum class Log { On, Exact, Off };
 
 void standing(benchmark::State& state, const char* scenario, Solver solver, Log log_mode) {
   const bool dantzig = solver == Solver::Dantzig;
@@ -55,9 +56,10 @@ void standing(benchmark::State& state, const char* scenario, Solver solver, Log 
                                      &postures, overrides);
     walk::sim::Simulation sim(s.setup, std::move(s.controller));
     std::optional<walk::sim::CsvLog> log;
-    if (log_mode == Log::On) {
+    if (log_mode != Log::Off) {
       log.emplace(csv, sim.robot().jointNames(), sim.robot().feet(),
-                  sim.controller().referenceNames(), s.setup.run.log_digits);
+                  sim.controller().referenceNames(),
+                  log_mode == Log::Exact ? 0 : s.setup.run.log_digits);
     }
     state.ResumeTiming();
     const std::clock_t c0 = std::clock();
@@ -81,6 +83,12 @@ void standing(benchmark::State& state, const char* scenario, Solver solver, Log 
 BENCHMARK_CAPTURE(standing, biped, "biped_stand_hold.yaml", Solver::Scenario, Log::On)
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(standing, quadruped, "quadruped_stand_hold.yaml", Solver::Scenario, Log::On)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(standing, biped_exact_log, "biped_stand_hold.yaml", Solver::Scenario,
+                  Log::Exact)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(standing, quadruped_exact_log, "quadruped_stand_hold.yaml", Solver::Scenario,
+                  Log::Exact)
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(standing, biped_no_log, "biped_stand_hold.yaml", Solver::Scenario, Log::Off)
     ->Unit(benchmark::kMillisecond)->UseRealTime();
