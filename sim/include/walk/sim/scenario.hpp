@@ -24,7 +24,7 @@
 ///   sensors: {imu: {link: imu, position: [0, 0, 0], rpy: [0, 0, 0], gyro_noise: 0,
 ///                   gyro_bias: 0, accel_noise: 0, accel_bias: 0}}
 ///   controller: {type: hold, rate: 1000, config: {kp: 300, kd: 10}}
-///   log: {rate: 1000}
+///   log: {rate: 1000, digits: 9}  # digits: significant digits of the CSV numbers, 0 = exact
 ///   fall: {height_ratio: 0.5, tilt: 1.0, stop: true}
 ///   divergence: {max_position: 1000, max_velocity: 100, max_angular_velocity: 1000}
 ///   disturbances:
