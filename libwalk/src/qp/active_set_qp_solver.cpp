@@ -33,6 +33,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 #ifdef WALK_QP_X86_DISPATCH
 #define WALK_QP_BODY inline __attribute__((always_inline))
 #define WALK_QP_AVX2 __attribute__((target("avx2,fma"), noinline))
+#define WALK_QP_AVX2_BODY inline __attribute__((target("avx2,fma"), always_inline))
 bool detectAvx2Fma() {
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
@@ -130,37 +131,60 @@ int mostViolated(int k, const double* __restrict lo, const double* __restrict hi
 }
 
 #ifdef WALK_QP_X86_DISPATCH
-WALK_QP_AVX2 void gemvNAvx2(int rows, int cols, const double* __restrict A, long ld,
-                            const double* __restrict x, double* __restrict y) {
-  const int r4 = rows & ~3;
-  for (int i = 0; i < rows; ++i) y[i] = 0.0;
+// 256-bit AVX2 vectors of double (4 lanes) and float (8 lanes) for gemvNAvx2.
+template <typename T>
+struct Avx2Lanes;
+template <>
+struct Avx2Lanes<double> {
+  using V = __m256d;
+  static constexpr int kWidth = 4;
+  WALK_QP_AVX2_BODY static V set1(double v) { return _mm256_set1_pd(v); }
+  WALK_QP_AVX2_BODY static V load(const double* p) { return _mm256_loadu_pd(p); }
+  WALK_QP_AVX2_BODY static void store(double* p, V v) { _mm256_storeu_pd(p, v); }
+  WALK_QP_AVX2_BODY static V fmadd(V a, V b, V c) { return _mm256_fmadd_pd(a, b, c); }
+};
+template <>
+struct Avx2Lanes<float> {
+  using V = __m256;
+  static constexpr int kWidth = 8;
+  WALK_QP_AVX2_BODY static V set1(float v) { return _mm256_set1_ps(v); }
+  WALK_QP_AVX2_BODY static V load(const float* p) { return _mm256_loadu_ps(p); }
+  WALK_QP_AVX2_BODY static void store(float* p, V v) { _mm256_storeu_ps(p, v); }
+  WALK_QP_AVX2_BODY static V fmadd(V a, V b, V c) { return _mm256_fmadd_ps(a, b, c); }
+};
+
+// y = A x, A (rows x cols), four columns at a time (T = double or float).
+template <typename T>
+WALK_QP_AVX2 void gemvNAvx2(int rows, int cols, const T* __restrict A, long ld,
+                            const T* __restrict x, T* __restrict y) {
+  using L = Avx2Lanes<T>;
+  const int rv = rows & ~(L::kWidth - 1);
+  for (int i = 0; i < rows; ++i) y[i] = T(0);
   int j = 0;
   for (; j + 4 <= cols; j += 4) {
-    const double* a0 = A + j * ld;
-    const double* a1 = a0 + ld;
-    const double* a2 = a1 + ld;
-    const double* a3 = a2 + ld;
-    const __m256d x0 = _mm256_set1_pd(x[j]), x1 = _mm256_set1_pd(x[j + 1]);
-    const __m256d x2 = _mm256_set1_pd(x[j + 2]), x3 = _mm256_set1_pd(x[j + 3]);
-    for (int i = 0; i < r4; i += 4) {
-      __m256d acc = _mm256_loadu_pd(y + i);
-      acc = _mm256_fmadd_pd(x0, _mm256_loadu_pd(a0 + i), acc);
-      acc = _mm256_fmadd_pd(x1, _mm256_loadu_pd(a1 + i), acc);
-      acc = _mm256_fmadd_pd(x2, _mm256_loadu_pd(a2 + i), acc);
-      acc = _mm256_fmadd_pd(x3, _mm256_loadu_pd(a3 + i), acc);
-      _mm256_storeu_pd(y + i, acc);
+    const T* a0 = A + j * ld;
+    const T* a1 = a0 + ld;
+    const T* a2 = a1 + ld;
+    const T* a3 = a2 + ld;
+    const auto x0 = L::set1(x[j]), x1 = L::set1(x[j + 1]);
+    const auto x2 = L::set1(x[j + 2]), x3 = L::set1(x[j + 3]);
+    for (int i = 0; i < rv; i += L::kWidth) {
+      auto acc = L::load(y + i);
+      acc = L::fmadd(x0, L::load(a0 + i), acc);
+      acc = L::fmadd(x1, L::load(a1 + i), acc);
+      acc = L::fmadd(x2, L::load(a2 + i), acc);
+      acc = L::fmadd(x3, L::load(a3 + i), acc);
+      L::store(y + i, acc);
     }
-    for (int i = r4; i < rows; ++i) {
+    for (int i = rv; i < rows; ++i) {
       y[i] += (x[j] * a0[i] + x[j + 1] * a1[i]) + (x[j + 2] * a2[i] + x[j + 3] * a3[i]);
     }
   }
   for (; j < cols; ++j) {
-    const double* a0 = A + j * ld;
-    const __m256d x0 = _mm256_set1_pd(x[j]);
-    for (int i = 0; i < r4; i += 4) {
-      _mm256_storeu_pd(y + i, _mm256_fmadd_pd(x0, _mm256_loadu_pd(a0 + i), _mm256_loadu_pd(y + i)));
-    }
-    for (int i = r4; i < rows; ++i) y[i] += x[j] * a0[i];
+    const T* a0 = A + j * ld;
+    const auto x0 = L::set1(x[j]);
+    for (int i = 0; i < rv; i += L::kWidth) L::store(y + i, L::fmadd(x0, L::load(a0 + i), L::load(y + i)));
+    for (int i = rv; i < rows; ++i) y[i] += x[j] * a0[i];
   }
 }
 WALK_QP_AVX2 void gemvTAvx2(int rows, int cols, const double* __restrict A, long ld,
@@ -260,40 +284,9 @@ void gemvT(int rows, int cols, const double* A, long ld, const double* x, double
       ConstMatMap(A, rows, cols, Eigen::OuterStride<>(ld)).transpose() *
       Eigen::Map<const Eigen::VectorXd>(x, rows);
 }
-#ifdef WALK_QP_X86_DISPATCH
-WALK_QP_AVX2 void sgemvNAvx2(int rows, int cols, const float* __restrict A, long ld,
-                             const float* __restrict x, float* __restrict y) {
-  const int r8 = rows & ~7;
-  for (int i = 0; i < rows; ++i) y[i] = 0.0f;
-  int j = 0;
-  for (; j + 4 <= cols; j += 4) {
-    const float* a0 = A + j * ld;
-    const float* a1 = a0 + ld;
-    const float* a2 = a1 + ld;
-    const float* a3 = a2 + ld;
-    const __m256 x0 = _mm256_set1_ps(x[j]), x1 = _mm256_set1_ps(x[j + 1]);
-    const __m256 x2 = _mm256_set1_ps(x[j + 2]), x3 = _mm256_set1_ps(x[j + 3]);
-    for (int i = 0; i < r8; i += 8) {
-      __m256 acc = _mm256_loadu_ps(y + i);
-      acc = _mm256_fmadd_ps(x0, _mm256_loadu_ps(a0 + i), acc);
-      acc = _mm256_fmadd_ps(x1, _mm256_loadu_ps(a1 + i), acc);
-      acc = _mm256_fmadd_ps(x2, _mm256_loadu_ps(a2 + i), acc);
-      acc = _mm256_fmadd_ps(x3, _mm256_loadu_ps(a3 + i), acc);
-      _mm256_storeu_ps(y + i, acc);
-    }
-    for (int i = r8; i < rows; ++i) {
-      y[i] += (x[j] * a0[i] + x[j + 1] * a1[i]) + (x[j + 2] * a2[i] + x[j + 3] * a3[i]);
-    }
-  }
-  for (; j < cols; ++j) {
-    const float* a0 = A + j * ld;
-    for (int i = 0; i < rows; ++i) y[i] += x[j] * a0[i];
-  }
-}
-#endif
 // y = A x in single precision, A (rows x cols).
 void sgemvN(int rows, int cols, const float* A, long ld, const float* x, float* y) {
-  WALK_QP_DISPATCH(sgemvNAvx2(rows, cols, A, ld, x, y))
+  WALK_QP_DISPATCH(gemvNAvx2(rows, cols, A, ld, x, y))
   Eigen::Map<Eigen::VectorXf>(y, rows).noalias() =
       Eigen::Map<const Eigen::MatrixXf, 0, Eigen::OuterStride<>>(A, rows, cols,
                                                                  Eigen::OuterStride<>(ld)) *
