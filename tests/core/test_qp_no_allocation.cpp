@@ -3,12 +3,11 @@
 //
 // Two guards: Eigen's runtime guard (EIGEN_RUNTIME_NO_MALLOC here and at the top of the qp and
 // wrench sources; it asserts only in builds without NDEBUG), and a counter of every call to
-// malloc / calloc / realloc in the process (this executable replaces them, forwarding to glibc),
-// which works in Release builds and also sees std:: containers and operator new.
+// malloc / calloc / realloc in the process (tests/support/allocation_counter.hpp), which works
+// in Release builds and also sees std:: containers and operator new.
 #define EIGEN_RUNTIME_NO_MALLOC
 
 #include <array>
-#include <atomic>
 #include <cstddef>
 #include <limits>
 
@@ -19,29 +18,7 @@
 #include <walk/core/wrench/contact_force_distribution.hpp>
 
 #include "core/test_qp_random.hpp"
-
-// ---- allocation counter (glibc supports replacing malloc in the executable) -------------------
-extern "C" void* __libc_malloc(std::size_t);
-extern "C" void* __libc_calloc(std::size_t, std::size_t);
-extern "C" void* __libc_realloc(void*, std::size_t);
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-extern "C" void* malloc(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  return __libc_malloc(size);
-}
-extern "C" void* calloc(std::size_t n, std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  return __libc_calloc(n, size);
-}
-extern "C" void* realloc(void* p, std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  return __libc_realloc(p, size);
-}
+#include "support/allocation_counter.hpp"
 
 namespace walk {
 namespace {
@@ -49,35 +26,29 @@ namespace {
 /// Number of heap allocations made by f(); Eigen's guard is armed meanwhile.
 template <class F>
 long allocationsDuring(F&& f) {
-  g_allocations = 0;
+  test::AllocationCounter counter;
   Eigen::internal::set_is_malloc_allowed(false);
-  g_counting = true;
   f();
-  g_counting = false;
   Eigen::internal::set_is_malloc_allowed(true);
-  return g_allocations.load();
+  return counter.count();
 }
 
 TEST(QpNoAllocation, CounterTripsOnDeliberateAllocation) {
   // An Eigen allocation in this file...
   const long here = [] {
-    g_allocations = 0;
-    g_counting = true;
+    test::AllocationCounter counter;
     Eigen::VectorXd v(100);
     v.setZero();
-    g_counting = false;
-    return g_allocations.load() + static_cast<long>(v.size() - 100);
+    return counter.count() + static_cast<long>(v.size() - 100);
   }();
   EXPECT_GE(here, 1);
   // ...and one inside the library: a result that must be resized.
   ActiveSetQpSolver as(20, 30);
   const auto q = test::makeRandomQp(20, 30, 1);
   QpResult fresh;
-  g_allocations = 0;
-  g_counting = true;
+  test::AllocationCounter counter;
   as.solve(q.ref(), fresh);
-  g_counting = false;
-  EXPECT_GE(g_allocations.load(), 1);
+  EXPECT_GE(counter.count(), 1);
 }
 
 #ifndef NDEBUG
