@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 
@@ -34,14 +35,21 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 #define WALK_QP_BODY inline __attribute__((always_inline))
 #define WALK_QP_AVX2 __attribute__((target("avx2,fma"), noinline))
 #define WALK_QP_AVX2_BODY inline __attribute__((target("avx2,fma"), always_inline))
+// The AVX2 + FMA kernels are used if the CPU has both, unless the environment variable
+// WALK_QP_KERNELS is "generic" (read once, at the first use; lets tests cover both paths).
 bool detectAvx2Fma() {
+  const char* forced = std::getenv("WALK_QP_KERNELS");
+  if (forced != nullptr && std::strcmp(forced, "generic") == 0) return false;
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 }
-const bool kAvx2Fma = detectAvx2Fma();
+bool useAvx2Fma() {
+  static const bool use = detectAvx2Fma();
+  return use;
+}
 #else
 #define WALK_QP_BODY inline
-constexpr bool kAvx2Fma = false;
+constexpr bool useAvx2Fma() { return false; }
 #endif
 
 // A -= scale t s', A (rows x cols), t (rows), s (cols); t, s must not overlap A.
@@ -262,7 +270,7 @@ WALK_QP_AVX2 void backSubstituteAvx2(int q, const double* __restrict R, long ld,
   }
 }
 #define WALK_QP_DISPATCH(call) \
-  if (kAvx2Fma) {              \
+  if (useAvx2Fma()) {          \
     call;                      \
     return;                    \
   }
@@ -1119,6 +1127,8 @@ ActiveSetQpSolver::ActiveSetQpSolver(int max_variables, int max_constraints, QpS
 }
 
 ActiveSetQpSolver::~ActiveSetQpSolver() = default;
+
+const char* ActiveSetQpSolver::kernels() { return useAvx2Fma() ? "avx2-fma" : "generic"; }
 
 int ActiveSetQpSolver::maxVariables() const { return static_cast<int>(ws_->x.size()); }
 int ActiveSetQpSolver::maxConstraints() const { return static_cast<int>(ws_->cx.size()); }

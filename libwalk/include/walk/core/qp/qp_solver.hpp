@@ -123,6 +123,11 @@ class ActiveSetQpSolver final : public QpSolver {
 
   const QpSettings& settings() const { return settings_; }
 
+  /// The dense kernels solve() uses: "avx2-fma" on x86-64 CPUs with AVX2 and FMA, else
+  /// "generic" (Eigen). The environment variable WALK_QP_KERNELS=generic, read at the first
+  /// use, forces the generic ones. Results agree to rounding.
+  static const char* kernels();
+
   struct Workspace;  ///< preallocated buffers (active_set_qp_solver.cpp)
 
  private:
