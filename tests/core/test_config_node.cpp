@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "support/error_of.hpp"
 #include "walk/core/config/config.hpp"
 #include "walk/core/error.hpp"
 
@@ -15,24 +16,7 @@ namespace {
 using walk::ConfigFile;
 using walk::ConfigNode;
 using walk::NumberCheck;
-
-// The message of the walk::Error thrown by f; fails the test if none is thrown.
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const walk::Error& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected walk::Error, got another exception: " << e.what();
-    return {};
-  }
-  ADD_FAILURE() << "expected walk::Error, nothing was thrown";
-  return {};
-}
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "message: " << (haystack)
+using walk::test::errorOf;
 
 ConfigFile doc(const std::string& text) { return ConfigFile::parse(text, "test.yaml"); }
 

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "support/error_of.hpp"
 #include "walk/core/config/config.hpp"
 #include "walk/core/error.hpp"
 
@@ -10,20 +11,7 @@ namespace {
 
 using walk::ConfigFile;
 using walk::ConfigNode;
-
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const walk::Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected walk::Error, nothing was thrown";
-  return {};
-}
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "message: " << (haystack)
+using walk::test::errorOf;
 
 struct Step {
   double time = 0.0;
