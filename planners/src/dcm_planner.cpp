@@ -174,21 +174,12 @@ void DcmPlanner::sampleCom() {
 void DcmPlanner::generateCom() { sampleCom(); }
 
 void DcmPlanner::generate() {
-  const Eigen::Index n = pattern_.size();
-  const double T = plan_.sample_period;
   // Support phases (the ZMP reference of the schedule goes to the pattern's buffer first and
   // is then overwritten by the DCM plan's ZMP).
-  sampleZmpReference(schedule_, T, pattern_.zmp_reference, pattern_.support.data());
+  sampleZmpReference(schedule_, plan_.sample_period, pattern_.zmp_reference,
+                     pattern_.support.data());
   sampleCom();
-  int phase = 0;
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const double t = pattern_.time(k);
-    phase = schedule_.phaseAt(t, phase);
-    for (int foot = 0; foot < 2; ++foot) {
-      const FootState s = feet_.evaluate(foot, phase, t);
-      pattern_.foot_pose[foot].col(k) << s.position, s.yaw;
-    }
-  }
+  sampleFootPoses(schedule_, feet_, pattern_);
 }
 
 }  // namespace walk

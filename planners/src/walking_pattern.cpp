@@ -106,14 +106,18 @@ void WalkingPatternGenerator::generateCom() { trackAxes(); }
 
 void WalkingPatternGenerator::generate() {
   trackAxes();
-  const Eigen::Index n = pattern_.size();
+  sampleFootPoses(schedule_, feet_, pattern_);
+}
+
+void sampleFootPoses(const StepSchedule& schedule, const FootTrajectories& feet,
+                     WalkingPattern& pattern) {
   int phase = 0;
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const double t = pattern_.time(k);
-    phase = schedule_.phaseAt(t, phase);
+  for (Eigen::Index k = 0; k < pattern.size(); ++k) {
+    const double t = pattern.time(k);
+    phase = schedule.phaseAt(t, phase);
     for (int foot = 0; foot < 2; ++foot) {
-      const FootState s = feet_.evaluate(foot, phase, t);
-      pattern_.foot_pose[foot].col(k) << s.position, s.yaw;
+      const FootState s = feet.evaluate(foot, phase, t);
+      pattern.foot_pose[foot].col(k) << s.position, s.yaw;
     }
   }
 }

@@ -51,6 +51,11 @@ struct ZmpErrorStats {
 /// Statistics of p - p_ref of a pattern.
 ZmpErrorStats zmpErrorStats(const WalkingPattern& pattern);
 
+/// Fills pattern.foot_pose at the pattern's sample times from the feet's trajectories over the
+/// schedule. Allocates nothing, never throws.
+void sampleFootPoses(const StepSchedule& schedule, const FootTrajectories& feet,
+                     WalkingPattern& pattern);
+
 /// The generator: built once for a plan (allocates), then generate() allocates nothing.
 class WalkingPatternGenerator {
  public:
