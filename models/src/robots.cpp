@@ -1,6 +1,7 @@
 #include "walk/models/robots.hpp"
 
 #include <cmath>
+#include <filesystem>
 
 #include "walk/core/data_path.hpp"
 
@@ -46,5 +47,16 @@ Eigen::VectorXd quadrupedNominalStance() {
 }
 
 double quadrupedNominalBaseHeight() { return 0.30; }
+
+std::optional<NominalPosture> shippedNominalPosture(const std::string& urdf) {
+  std::error_code ec;
+  if (std::filesystem::equivalent(urdf, bipedUrdfPath(), ec)) {
+    return NominalPosture{bipedNominalStance(), bipedNominalBaseHeight()};
+  }
+  if (std::filesystem::equivalent(urdf, quadrupedUrdfPath(), ec)) {
+    return NominalPosture{quadrupedNominalStance(), quadrupedNominalBaseHeight()};
+  }
+  return std::nullopt;
+}
 
 }  // namespace walk::robots

@@ -41,16 +41,9 @@ const char* kUsage =
 std::optional<walk::sim::Posture> shippedPosture(const std::string& name,
                                                  const std::string& urdf) {
   if (name != "nominal") return std::nullopt;
-  std::error_code ec;
-  if (fs::equivalent(urdf, walk::robots::bipedUrdfPath(), ec)) {
-    return walk::sim::Posture{walk::robots::bipedNominalStance(),
-                              walk::robots::bipedNominalBaseHeight()};
-  }
-  if (fs::equivalent(urdf, walk::robots::quadrupedUrdfPath(), ec)) {
-    return walk::sim::Posture{walk::robots::quadrupedNominalStance(),
-                              walk::robots::quadrupedNominalBaseHeight()};
-  }
-  return std::nullopt;
+  const auto p = walk::robots::shippedNominalPosture(urdf);
+  if (!p) return std::nullopt;
+  return walk::sim::Posture{p->q, p->base_height};
 }
 
 // A progress bar on stderr, shown only on a terminal and once the run has taken a second.

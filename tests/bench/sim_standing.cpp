@@ -15,23 +15,13 @@
 #include <filesystem>
 #include <optional>
 
-#include "walk/models/robots.hpp"
+#include "sim/sim_test_support.hpp"
 #include "walk/sim/csv_log.hpp"
 #include "walk/sim/scenario.hpp"
 #include "walk/sim/simulation.hpp"
 
 namespace {
 
-std::optional<walk::sim::Posture> postures(const std::string& name, const std::string& urdf) {
-  namespace fs = std::filesystem;
-  if (name != "nominal") return std::nullopt;
-  if (fs::equivalent(urdf, walk::robots::bipedUrdfPath())) {
-    return walk::sim::Posture{walk::robots::bipedNominalStance(),
-                              walk::robots::bipedNominalBaseHeight()};
-  }
-  return walk::sim::Posture{walk::robots::quadrupedNominalStance(),
-                            walk::robots::quadrupedNominalBaseHeight()};
-}
 
 // solver: the scenario's own (QuickStep) or the exact Dantzig LCP; log: CSV on (the goal's
 // setting, numbers with the scenario's digits), on with exact shortest round-trip numbers
@@ -53,7 +43,7 @@ void standing(benchmark::State& state, const char* scenario, Solver solver, Log 
       overrides.push_back("world.warm_start=0");
     }
     auto s = walk::sim::loadScenario(path, walk::sim::ControllerRegistry::withBuiltins(),
-                                     &postures, overrides);
+                                     &walk::sim::test::shippedPosture, overrides);
     walk::sim::Simulation sim(s.setup, std::move(s.controller));
     std::optional<walk::sim::CsvLog> log;
     if (log_mode != Log::Off) {

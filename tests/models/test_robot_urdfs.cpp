@@ -737,3 +737,25 @@ TEST(RobotModelCrossCheck, Quadruped) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ShippedRobots, NominalPostureFoundByFileNotBySpelling) {
+  namespace fs = std::filesystem;
+  const auto biped = walk::robots::shippedNominalPosture(walk::robots::bipedUrdfPath());
+  ASSERT_TRUE(biped.has_value());
+  EXPECT_EQ(biped->q, walk::robots::bipedNominalStance());
+  EXPECT_EQ(biped->base_height, walk::robots::bipedNominalBaseHeight());
+  // The same file by another path spelling.
+  const fs::path quad = walk::robots::quadrupedUrdfPath();
+  const std::string other = (quad.parent_path() / "." / quad.filename()).string();
+  const auto quadruped = walk::robots::shippedNominalPosture(other);
+  ASSERT_TRUE(quadruped.has_value());
+  EXPECT_EQ(quadruped->q, walk::robots::quadrupedNominalStance());
+  EXPECT_EQ(quadruped->base_height, walk::robots::quadrupedNominalBaseHeight());
+  // Any other file, or none.
+  EXPECT_FALSE(walk::robots::shippedNominalPosture(quad.parent_path() / "generate_robots.py"));
+  EXPECT_FALSE(walk::robots::shippedNominalPosture("/no/such/robot.urdf"));
+}
+
+}  // namespace

@@ -5,8 +5,8 @@
 
 #include <filesystem>
 
+#include "sim/sim_test_support.hpp"
 #include "support/allocation_counter.hpp"
-#include "walk/models/robots.hpp"
 #include "walk/sim/csv_log.hpp"
 #include "walk/sim/hold_controller.hpp"
 #include "walk/sim/simulation.hpp"
@@ -22,13 +22,7 @@ TEST(NoAllocation, SimulationStepAllocatesNothingAfterWarmUp) {
       s.world.sor = 1.0;
       s.world.warm_start = 0.9;
     }
-    s.robot.urdf = biped ? walk::robots::bipedUrdfPath() : walk::robots::quadrupedUrdfPath();
-    s.robot.base_pose.translation() =
-        Eigen::Vector3d(0, 0, biped ? walk::robots::bipedNominalBaseHeight()
-                                    : walk::robots::quadrupedNominalBaseHeight());
-    s.robot.q = biped ? walk::robots::bipedNominalStance() : walk::robots::quadrupedNominalStance();
-    s.robot.feet = biped ? std::vector<std::string>{"r_sole", "l_sole"}
-                         : std::vector<std::string>{"FR_foot", "FL_foot", "HR_foot", "HL_foot"};
+    s.robot = walk::sim::test::standingRobot(biped);
     s.imu.gyro_noise = 0.01;
     s.imu.accel_noise = 0.1;
     s.run.duration = 1.0;

@@ -21,18 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using walk::sim::ControllerRegistry;
 
-std::optional<walk::sim::Posture> postures(const std::string& name, const std::string& urdf) {
-  if (name != "nominal") return std::nullopt;
-  if (fs::equivalent(urdf, walk::robots::bipedUrdfPath())) {
-    return walk::sim::Posture{walk::robots::bipedNominalStance(),
-                              walk::robots::bipedNominalBaseHeight()};
-  }
-  if (fs::equivalent(urdf, walk::robots::quadrupedUrdfPath())) {
-    return walk::sim::Posture{walk::robots::quadrupedNominalStance(),
-                              walk::robots::quadrupedNominalBaseHeight()};
-  }
-  return std::nullopt;
-}
+using walk::sim::test::shippedPosture;
 
 std::string scenarioPath(const std::string& name) {
   return std::string(WALK_SOURCE_DIR) + "/sim/scenarios/" + name;
@@ -55,7 +44,7 @@ fs::path scratch(const std::string& name) {
 // Runs a scenario with its log; returns the log text.
 std::string runLogged(const std::string& file, const std::vector<std::string>& overrides,
                       const fs::path& csv) {
-  auto scenario = walk::sim::loadScenario(file, ControllerRegistry::withBuiltins(), &postures,
+  auto scenario = walk::sim::loadScenario(file, ControllerRegistry::withBuiltins(), &shippedPosture,
                                           overrides);
   walk::sim::Simulation sim(scenario.setup, std::move(scenario.controller));
   walk::sim::CsvLog log(csv.string(), sim.robot().jointNames(), sim.robot().feet(),
@@ -70,7 +59,7 @@ TEST(Scenario, ShippedScenariosLoad) {
   for (const char* name :
        {"biped_stand_hold.yaml", "quadruped_stand_hold.yaml", "biped_push_hold.yaml"}) {
     auto s = walk::sim::loadScenario(scenarioPath(name), ControllerRegistry::withBuiltins(),
-                                     &postures);
+                                     &shippedPosture);
     EXPECT_EQ(s.controller_type, "hold") << name;
     EXPECT_EQ(s.setup.robot.q.size(), 12) << name;
     EXPECT_GT(s.setup.robot.base_pose.translation().z(), 0.2) << name;
@@ -85,7 +74,7 @@ TEST(Scenario, ShippedScenariosLoad) {
     EXPECT_EQ(again.setup.run.duration, s.setup.run.duration);
   }
   auto push = walk::sim::loadScenario(scenarioPath("biped_push_hold.yaml"),
-                                      ControllerRegistry::withBuiltins(), &postures);
+                                      ControllerRegistry::withBuiltins(), &shippedPosture);
   ASSERT_EQ(push.setup.pushes.size(), 1u);
   EXPECT_EQ(push.setup.pushes[0].magnitude, 60.0);
 }
@@ -155,7 +144,7 @@ TEST(Scenario, LogDigitsRoundTheExactLog) {
 std::string loadError(const std::string& yaml, const std::string& dir = WALK_SOURCE_DIR) {
   try {
     walk::sim::parseScenario(yaml, "bad.yaml", dir, ControllerRegistry::withBuiltins(),
-                             &postures);
+                             &shippedPosture);
   } catch (const walk::Error& e) {
     return e.what();
   }

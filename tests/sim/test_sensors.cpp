@@ -113,10 +113,7 @@ TEST(Sensors, SpecificForceAtRestInAnyOrientationAndInFreeFall) {
 
 TEST(Sensors, SimulationsInParallelThreadsMatchASequentialRun) {
   walk::sim::SimulationSetup s;
-  s.robot.urdf = walk::robots::quadrupedUrdfPath();
-  s.robot.base_pose.translation() = Eigen::Vector3d(0, 0, walk::robots::quadrupedNominalBaseHeight());
-  s.robot.q = walk::robots::quadrupedNominalStance();
-  s.robot.feet = {"FR_foot", "FL_foot", "HR_foot", "HL_foot"};
+  s.robot = walk::sim::test::standingRobot(false);
   s.imu.gyro_noise = 0.01;
   s.run.duration = 0.3;
   walk::sim::Push push;

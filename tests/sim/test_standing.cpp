@@ -3,9 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 
-#include "walk/models/robots.hpp"
+#include "sim/sim_test_support.hpp"
 #include "walk/sim/hold_controller.hpp"
 #include "walk/sim/scenario.hpp"
 #include "walk/sim/simulation.hpp"
@@ -18,10 +17,7 @@ using walk::sim::SimulationSetup;
 SimulationSetup bipedSetup(walk::sim::StepMethod method) {
   SimulationSetup s;
   s.world.method = method;
-  s.robot.urdf = walk::robots::bipedUrdfPath();
-  s.robot.base_pose.translation() = Eigen::Vector3d(0, 0, walk::robots::bipedNominalBaseHeight());
-  s.robot.q = walk::robots::bipedNominalStance();
-  s.robot.feet = {"r_sole", "l_sole"};
+  s.robot = walk::sim::test::standingRobot(true);
   s.imu.link = "imu";
   s.run.duration = 2.0;
   return s;
@@ -30,11 +26,7 @@ SimulationSetup bipedSetup(walk::sim::StepMethod method) {
 SimulationSetup quadrupedSetup(walk::sim::StepMethod method) {
   SimulationSetup s;
   s.world.method = method;
-  s.robot.urdf = walk::robots::quadrupedUrdfPath();
-  s.robot.base_pose.translation() =
-      Eigen::Vector3d(0, 0, walk::robots::quadrupedNominalBaseHeight());
-  s.robot.q = walk::robots::quadrupedNominalStance();
-  s.robot.feet = {"FR_foot", "FL_foot", "HR_foot", "HL_foot"};
+  s.robot = walk::sim::test::standingRobot(false);
   s.imu.link = "imu";
   s.run.duration = 2.0;
   return s;
@@ -130,15 +122,7 @@ TEST(WarmStart, ChangesNothingButRoundOffInAnExactSolve) {
   EXPECT_LT((a.robot().jointTorques() - b.robot().jointTorques()).norm(), 1e-5);
 }
 
-std::optional<walk::sim::Posture> nominal(const std::string& name, const std::string& urdf) {
-  if (name != "nominal") return std::nullopt;
-  if (std::filesystem::equivalent(urdf, walk::robots::bipedUrdfPath())) {
-    return walk::sim::Posture{walk::robots::bipedNominalStance(),
-                              walk::robots::bipedNominalBaseHeight()};
-  }
-  return walk::sim::Posture{walk::robots::quadrupedNominalStance(),
-                            walk::robots::quadrupedNominalBaseHeight()};
-}
+using walk::sim::test::shippedPosture;
 
 // The shipped standing scenarios with their (fast, QuickStep) solver settings and without
 // sensor noise, for 6 s: after 1 s of settling the base height stays within 0.5 mm of its
@@ -147,7 +131,7 @@ std::optional<walk::sim::Posture> nominal(const std::string& name, const std::st
 // M g within 1 % and the CoP is within 2 mm of the CoM projection.
 void expectShippedScenarioStands(const char* file) {
   auto s = walk::sim::loadScenario(std::string(WALK_SOURCE_DIR) + "/sim/scenarios/" + file,
-                                   walk::sim::ControllerRegistry::withBuiltins(), &nominal,
+                                   walk::sim::ControllerRegistry::withBuiltins(), &shippedPosture,
                                    {"duration=6.0"});
   ASSERT_EQ(s.setup.world.method, walk::sim::StepMethod::QuickStep) << file;
   s.setup.imu = walk::sim::ImuConfig{};

@@ -25,6 +25,7 @@
 /// of the foot sphere); an `imu` link coincides with the base frame of each robot.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 
 namespace walk::robots {
@@ -86,5 +87,19 @@ Eigen::VectorXd quadrupedNominalStance();
 /// Height of the body origin above the ground in quadrupedNominalStance(): 0.30 m; the foot
 /// spheres then touch z = 0 at (+-0.19, +-(0.049 + 0.062)) [m].
 double quadrupedNominalBaseHeight();
+
+// ---- both -----------------------------------------------------------------------------------
+
+/// A nominal standing configuration: joint positions and the base height that puts the feet on
+/// z = 0 with the base upright.
+struct NominalPosture {
+  Eigen::VectorXd q;
+  double base_height = 0.0;  ///< [m]
+};
+
+/// The nominal posture of the shipped robot whose URDF is the file `urdf` (the same file as
+/// bipedUrdfPath() or quadrupedUrdfPath(), by std::filesystem::equivalent); std::nullopt for
+/// any other or a missing file.
+std::optional<NominalPosture> shippedNominalPosture(const std::string& urdf);
 
 }  // namespace walk::robots
