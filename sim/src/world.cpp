@@ -297,6 +297,16 @@ void requireFreeBody(const World::Impl& m, int id) {
     throw Error("World: no free body with id " + std::to_string(id));
   }
 }
+// Attaches geometry g to the free body b (it collides with terrain, robots and other free
+// bodies), gives b a contact sensor and returns its id.
+int addFreeBody(World::Impl& m, dBodyID b, dGeomID g) {
+  dGeomSetBody(g, b);
+  dGeomSetCategoryBits(g, kFreeCategory);
+  dGeomSetCollideBits(g, kTerrainCategory | kRobotCategory | kFreeCategory);
+  m.free_bodies.push_back(b);
+  m.free_sensors.push_back(m.addSensor(b));
+  return static_cast<int>(m.free_bodies.size()) - 1;
+}
 }  // namespace
 
 int World::addBox(double mass, const Eigen::Vector3d& size, const Eigen::Isometry3d& pose) {
@@ -314,12 +324,7 @@ int World::addBox(double mass, const Eigen::Vector3d& size, const Eigen::Isometr
   quatToOde(Eigen::Quaterniond(pose.rotation()), q);
   dBodySetQuaternion(b, q);
   dGeomID g = dCreateBox(m.dynamic_space, size.x(), size.y(), size.z());
-  dGeomSetBody(g, b);
-  dGeomSetCategoryBits(g, kFreeCategory);
-  dGeomSetCollideBits(g, kTerrainCategory | kRobotCategory | kFreeCategory);
-  m.free_bodies.push_back(b);
-  m.free_sensors.push_back(m.addSensor(b));
-  return static_cast<int>(m.free_bodies.size()) - 1;
+  return addFreeBody(m, b, g);
 }
 
 int World::addSphere(double mass, double radius, const Eigen::Vector3d& position) {
@@ -334,12 +339,7 @@ int World::addSphere(double mass, double radius, const Eigen::Vector3d& position
   dBodySetMass(b, &dm);
   dBodySetPosition(b, position.x(), position.y(), position.z());
   dGeomID g = dCreateSphere(m.dynamic_space, radius);
-  dGeomSetBody(g, b);
-  dGeomSetCategoryBits(g, kFreeCategory);
-  dGeomSetCollideBits(g, kTerrainCategory | kRobotCategory | kFreeCategory);
-  m.free_bodies.push_back(b);
-  m.free_sensors.push_back(m.addSensor(b));
-  return static_cast<int>(m.free_bodies.size()) - 1;
+  return addFreeBody(m, b, g);
 }
 
 BodyState World::bodyState(int id) const {
