@@ -58,51 +58,42 @@ void counters(benchmark::State& state, const QpResult& r, int n, int m) {
                                                  (r.active_bounds.array() != 0).count());
 }
 
-void BM_ActiveSetCold(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
-  const Pair p = makePair(n, m, 42, state.range(2) != 0);
-  walk::QpSettings settings;
-  settings.reuse_factorization = state.range(3) != 0;
-  walk::ActiveSetQpSolver solver(n, m, settings);
+// Alternates solver between the two problems of p (after one untimed solve of the first);
+// warm_start as given.
+void solveAlternating(benchmark::State& state, walk::QpSolver& solver, const Pair& p,
+                      bool warm_start) {
+  const int n = static_cast<int>(p.a.g.size()), m = static_cast<int>(p.a.C.rows());
   QpResult r;
   if (solver.solve(p.a.ref(), r) != QpStatus::Optimal) state.SkipWithError("not optimal");
   bool flip = false;
   for (auto _ : state) {
-    solver.solve(flip ? p.b.ref() : p.a.ref(), r, false);
+    solver.solve(flip ? p.b.ref() : p.a.ref(), r, warm_start);
     flip = !flip;
     benchmark::DoNotOptimize(r.x.data());
   }
   counters(state, r, n, m);
+}
+
+void BM_ActiveSetCold(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
+  walk::QpSettings settings;
+  settings.reuse_factorization = state.range(3) != 0;
+  walk::ActiveSetQpSolver solver(n, m, settings);
+  solveAlternating(state, solver, makePair(n, m, 42, state.range(2) != 0), false);
 }
 
 void BM_ActiveSetWarm(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
-  const Pair p = makePair(n, m, 42, state.range(2) != 0, static_cast<int>(state.range(3)));
   walk::ActiveSetQpSolver solver(n, m);
-  QpResult r;
-  if (solver.solve(p.a.ref(), r) != QpStatus::Optimal) state.SkipWithError("not optimal");
-  bool flip = false;
-  for (auto _ : state) {
-    solver.solve(flip ? p.b.ref() : p.a.ref(), r, true);
-    flip = !flip;
-    benchmark::DoNotOptimize(r.x.data());
-  }
-  counters(state, r, n, m);
+  solveAlternating(state, solver,
+                   makePair(n, m, 42, state.range(2) != 0, static_cast<int>(state.range(3))),
+                   true);
 }
 
 void BM_Ipopt(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
-  const Pair p = makePair(n, m, 42, state.range(2) != 0);
   walk::IpoptQpSolver solver(n, m);
-  QpResult r;
-  if (solver.solve(p.a.ref(), r) != QpStatus::Optimal) state.SkipWithError("not optimal");
-  bool flip = false;
-  for (auto _ : state) {
-    solver.solve(flip ? p.b.ref() : p.a.ref(), r, false);
-    flip = !flip;
-    benchmark::DoNotOptimize(r.x.data());
-  }
-  counters(state, r, n, m);
+  solveAlternating(state, solver, makePair(n, m, 42, state.range(2) != 0), false);
 }
 
 }  // namespace
