@@ -44,6 +44,13 @@ ContactForceDistributionSettings settingsFor(bool ipopt, bool warm) {
   return s;
 }
 
+// Counters of the last solve; an error unless it was optimal.
+void report(benchmark::State& state, const ContactForces& out) {
+  state.counters["qp_iterations"] = out.iterations;
+  state.counters["variables"] = out.variables;
+  if (out.status != walk::QpStatus::Optimal) state.SkipWithError("not optimal");
+}
+
 // Desired wrench alternating between two nearby values (a control loop's consecutive ticks),
 // with a moment that makes some pyramid rows active.
 void BM_QuadrupedBalance(benchmark::State& state) {
@@ -61,9 +68,7 @@ void BM_QuadrupedBalance(benchmark::State& state) {
     flip = !flip;
     benchmark::DoNotOptimize(out.point_forces.data());
   }
-  state.counters["qp_iterations"] = out.iterations;
-  state.counters["variables"] = out.variables;
-  if (out.status != walk::QpStatus::Optimal) state.SkipWithError("not optimal");
+  report(state, out);
 }
 
 void BM_QuadrupedPassivity(benchmark::State& state) {
@@ -78,9 +83,7 @@ void BM_QuadrupedPassivity(benchmark::State& state) {
     flip = !flip;
     benchmark::DoNotOptimize(out.point_forces.data());
   }
-  state.counters["qp_iterations"] = out.iterations;
-  state.counters["variables"] = out.variables;
-  if (out.status != walk::QpStatus::Optimal) state.SkipWithError("not optimal");
+  report(state, out);
 }
 
 void BM_BipedSoles(benchmark::State& state) {
@@ -95,9 +98,7 @@ void BM_BipedSoles(benchmark::State& state) {
     flip = !flip;
     benchmark::DoNotOptimize(out.vertex_forces.data());
   }
-  state.counters["qp_iterations"] = out.iterations;
-  state.counters["variables"] = out.variables;
-  if (out.status != walk::QpStatus::Optimal) state.SkipWithError("not optimal");
+  report(state, out);
 }
 
 }  // namespace
