@@ -18,10 +18,6 @@
 
 // Heap allocations of the whole process (malloc interposed), so that Eigen's are seen too.
 #include "support/allocation_counter.hpp"
-namespace {
-using walk::test::g_allocations;
-using walk::test::g_counting;
-}  // namespace
 
 namespace {
 
@@ -94,17 +90,15 @@ class PatternGenerators : public ::testing::TestWithParam<Case> {
 
 // generate() allocates nothing once the generator is built.
 TEST_P(PatternGenerators, GenerateAllocatesNothing) {
-  g_allocations = 0;
-  g_counting = true;
+  walk::test::AllocationCounter counter;
   generator_->generate();
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  const long allocations = counter.count();
+  EXPECT_EQ(allocations, 0);
   // Positive control: building a generator does allocate, so the counter works.
-  g_allocations = 0;
-  g_counting = true;
+  walk::test::AllocationCounter counter2;
   auto other = walk::makePatternGenerator(GetParam().generator, plan_);
-  g_counting = false;
-  EXPECT_GT(g_allocations.load(), 0);
+  const long allocations2 = counter2.count();
+  EXPECT_GT(allocations2, 0);
 }
 
 TEST_P(PatternGenerators, SizesTimesAndDcmContract) {

@@ -15,10 +15,6 @@
 
 // Heap allocations of the whole process (malloc interposed), so that Eigen's are seen too.
 #include "support/allocation_counter.hpp"
-namespace {
-using walk::test::g_allocations;
-using walk::test::g_counting;
-}  // namespace
 
 namespace {
 
@@ -248,19 +244,17 @@ TEST(PreviewControl, EvaluationAllocatesNothing) {
   const Eigen::Index n = pattern.reference.size();
   Eigen::VectorXd sums(n), zmp(n), jerk(n);
   Eigen::Matrix3Xd states(3, n);
-  g_allocations = 0;
-  g_counting = true;
+  walk::test::AllocationCounter counter;
   controller.previewSums(pattern.reference, sums);
   controller.track(pattern.reference, sums, Eigen::Vector3d::Zero(), states, zmp, jerk);
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  const long allocations = counter.count();
+  EXPECT_EQ(allocations, 0);
   // The counter itself works.
-  g_allocations = 0;
-  g_counting = true;
+  walk::test::AllocationCounter counter2;
   std::vector<double>* probe = new std::vector<double>(100);
-  g_counting = false;
+  const long allocations2 = counter2.count();
   delete probe;
-  EXPECT_GE(g_allocations.load(), 1);
+  EXPECT_GE(allocations2, 1);
 }
 
 }  // namespace

@@ -13,10 +13,6 @@
 
 // Heap allocations of the whole process (malloc interposed), so that Eigen's are seen too.
 #include "support/allocation_counter.hpp"
-namespace {
-using walk::test::g_allocations;
-using walk::test::g_counting;
-}  // namespace
 
 namespace {
 
@@ -138,12 +134,11 @@ TEST(WalkingPattern, InvariantToShiftAndRotation) {
 TEST(WalkingPattern, GenerateAllocatesNothing) {
   walk::WalkingPatternGenerator generator(walk::straightFootstepPlan(20, 0.2, 0.2));
   generator.generate();  // warm
-  g_allocations = 0;
-  g_counting = true;
+  walk::test::AllocationCounter counter;
   generator.generate();
   generator.generateCom();
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  const long allocations = counter.count();
+  EXPECT_EQ(allocations, 0);
   EXPECT_GT(generator.samples(), 4000);
 }
 

@@ -12,10 +12,6 @@
 
 // Heap allocations of the whole process (malloc interposed), so that Eigen's are seen too.
 #include "support/allocation_counter.hpp"
-namespace {
-using walk::test::g_allocations;
-using walk::test::g_counting;
-}  // namespace
 
 namespace {
 
@@ -157,7 +153,6 @@ TEST(StepAdaptation, OutsideTheNStepRegionIsNotCapturable) {
 
 TEST(StepAdaptation, PlanRotatesAndTranslatesWithTheStance) {
   const StepAdaptation adaptation;
-  const CapturePoint& cp = adaptation.capturePoint();
   LipmState s;
   s.position = {0.0, 0.0};
   s.velocity = {0.6, 0.2};
@@ -178,7 +173,6 @@ TEST(StepAdaptation, PlanRotatesAndTranslatesWithTheStance) {
     EXPECT_NEAR(b.step[i].yaw, angle, 1e-15);
   }
   EXPECT_LT((rot * a.final_zmp + shift - b.final_zmp).norm(), 1e-9);
-  (void)cp;
 }
 
 // A query allocates nothing.
@@ -187,13 +181,12 @@ TEST(StepAdaptation, SolveAllocatesNothing) {
   LipmState s;
   s.velocity = {0.75, 0.1};
   const StanceFoot stance{{0.1, 0.2}, 0.3};
-  g_allocations = 0;
-  g_counting = true;
+  walk::test::AllocationCounter counter;
   const auto result = adaptation.solve(s, stance);
-  g_counting = false;
+  const long allocations = counter.count();
   EXPECT_EQ(result.status, StepAdaptationStatus::Captured);
   EXPECT_GE(result.steps, 1);
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(allocations, 0);
 }
 
 TEST(StepAdaptation, NonFiniteInputIsReported) {
