@@ -7,21 +7,10 @@
 
 namespace walk {
 
-namespace {
-
-void requirePositive(double value, const char* name) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw Error(std::string("CartTableConfig.") + name + ": expected a finite number > 0, got " +
-                std::to_string(value));
-  }
-}
-
-}  // namespace
-
 CartTableModel::CartTableModel(const CartTableConfig& config) : config_(config) {
-  requirePositive(config.com_height, "com_height");
-  requirePositive(config.sample_period, "sample_period");
-  requirePositive(config.gravity, "gravity");
+  requirePositive(config.com_height, "CartTableConfig.com_height");
+  requirePositive(config.sample_period, "CartTableConfig.sample_period");
+  requirePositive(config.gravity, "CartTableConfig.gravity");
   const double t = config.sample_period;
   // Exact discretisation of the triple integrator (input held constant over a sample).
   // clang-format off

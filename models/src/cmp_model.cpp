@@ -7,20 +7,9 @@
 
 namespace walk {
 
-namespace {
-
-void requirePositive(double value, const char *name) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw Error(std::string("CmpModelConfig.") + name + ": expected a finite number > 0, got " +
-                std::to_string(value));
-  }
-}
-
-}  // namespace
-
 CmpModel::CmpModel(const CmpModelConfig &config) : config_(config) {
-  requirePositive(config.mass, "mass");
-  requirePositive(config.gravity, "gravity");
+  requirePositive(config.mass, "CmpModelConfig.mass");
+  requirePositive(config.gravity, "CmpModelConfig.gravity");
 }
 
 Eigen::Vector2d CmpModel::acceleration(const Eigen::Vector2d &com, double height,

@@ -7,20 +7,9 @@
 
 namespace walk {
 
-namespace {
-
-void requirePositive(double value, const char *name) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw Error(std::string("LipmConfig.") + name + ": expected a finite number > 0, got " +
-                std::to_string(value));
-  }
-}
-
-}  // namespace
-
 Lipm::Lipm(const LipmConfig &config) : config_(config) {
-  requirePositive(config.com_height, "com_height");
-  requirePositive(config.gravity, "gravity");
+  requirePositive(config.com_height, "LipmConfig.com_height");
+  requirePositive(config.gravity, "LipmConfig.gravity");
   omega_ = std::sqrt(config.gravity / config.com_height);
 }
 

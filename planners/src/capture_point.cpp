@@ -10,17 +10,6 @@
 
 namespace walk {
 
-namespace {
-
-void requirePositive(double value, const char* name) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw Error(std::string("CapturePointConfig.") + name + ": expected a finite number > 0, got " +
-                std::to_string(value));
-  }
-}
-
-}  // namespace
-
 void load(const ConfigNode& node, CapturePointConfig& config) {
   const NumberCheck positive = NumberCheck::positive();
   node.required("com_height", config.com_height, positive);
@@ -41,10 +30,10 @@ void load(const ConfigNode& node, CapturePointConfig& config) {
 
 CapturePoint::CapturePoint(const CapturePointConfig& config)
     : config_(config), lipm_({config.com_height, config.gravity}) {
-  requirePositive(config.sole_length, "sole_length");
-  requirePositive(config.sole_width, "sole_width");
-  requirePositive(config.max_step_length, "max_step_length");
-  requirePositive(config.step_time, "step_time");
+  requirePositive(config.sole_length, "CapturePointConfig.sole_length");
+  requirePositive(config.sole_width, "CapturePointConfig.sole_width");
+  requirePositive(config.max_step_length, "CapturePointConfig.max_step_length");
+  requirePositive(config.step_time, "CapturePointConfig.step_time");
   if (config.max_steps < 0 || config.max_steps > kMaxSteps) {
     throw Error("CapturePointConfig.max_steps: expected 0.." + std::to_string(kMaxSteps) +
                 ", got " + std::to_string(config.max_steps));

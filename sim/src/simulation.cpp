@@ -21,13 +21,6 @@ std::string runStatusName(RunStatus status) {
 
 namespace {
 
-void require(bool ok, const std::string& field, const std::string& expected, double got) {
-  if (ok) return;
-  std::ostringstream s;
-  s << field << ": expected " << expected << ", got " << got;
-  throw Error(s.str());
-}
-
 // Whole number of steps in `period`, or an error naming the field.
 std::int64_t wholeSteps(double period, double h, const std::string& field) {
   const double k = period / h;

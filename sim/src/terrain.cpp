@@ -1,7 +1,6 @@
 #include "walk/sim/terrain.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "walk/core/error.hpp"
 
@@ -26,11 +25,9 @@ TerrainType terrainTypeFromName(const std::string& name) {
 }
 
 namespace {
+// walk::require for a key of the terrain section.
 void require(bool ok, const std::string& field, const std::string& expected, double got) {
-  if (ok) return;
-  std::ostringstream s;
-  s << "terrain." << field << ": expected " << expected << ", got " << got;
-  throw Error(s.str());
+  walk::require(ok, "terrain." + field, expected, got);
 }
 }  // namespace
 

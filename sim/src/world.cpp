@@ -4,7 +4,6 @@
 #include <cmath>
 #include <mutex>
 #include <random>
-#include <sstream>
 
 #include "ode_context.hpp"
 #include "walk/core/error.hpp"
@@ -24,11 +23,9 @@ StepMethod stepMethodFromName(const std::string& name) {
 
 namespace {
 
+// walk::require for a key of the world section.
 void require(bool ok, const std::string& field, const std::string& expected, double got) {
-  if (ok) return;
-  std::ostringstream s;
-  s << "world." << field << ": expected " << expected << ", got " << got;
-  throw Error(s.str());
+  walk::require(ok, "world." + field, expected, got);
 }
 
 // ODE's random generator is process-wide; QuickStep above 8 sweeps reorders rows with it.

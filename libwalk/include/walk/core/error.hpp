@@ -17,4 +17,11 @@ class Error : public std::runtime_error {
   explicit Error(const std::string& message) : std::runtime_error(message) {}
 };
 
+/// Throws walk::Error "<field>: expected <expected>, got <got>" unless ok (for checks of
+/// configuration structs; field is the key path, e.g. "world.time_step").
+void require(bool ok, const std::string& field, const std::string& expected, double got);
+
+/// require(value finite and > 0, field, "a finite number > 0", value).
+void requirePositive(double value, const std::string& field);
+
 }  // namespace walk
