@@ -103,6 +103,9 @@ struct Robot::Impl final : StepHook {
     Eigen::Vector3d applied_force = Eigen::Vector3d::Zero();
     Eigen::Vector3d applied_torque = Eigen::Vector3d::Zero();
     double applied_motor = 0.0;
+    // A hinge with a finite stop outside (-pi, pi): ODE reads its angle wrapped into
+    // (-pi, pi], so the stops are re-expressed in that wrapped angle before every step.
+    bool wide_limits = false;
   };
   struct LinkInfo {
     std::string name;
@@ -184,6 +187,18 @@ struct Robot::Impl final : StepHook {
     }
   }
 
+  // Sets the ODE stops of a wide-limit hinge for the coming step: the limits of the unwrapped
+  // q shifted by the turns between q and ODE's wrapped angle; a shifted stop outside (-pi, pi)
+  // is off for this step (the joint is then more than a turn's remainder away from it).
+  void setWideStops(const JointInfo& ji, Eigen::Index k) const {
+    const double shift = q[k] - dJointGetHingeAngle(ji.id);
+    const double lo = lower[k] - shift, hi = upper[k] - shift;
+    // Low stop off first: ODE rejects a high stop below the current low stop.
+    dJointSetHingeParam(ji.id, dParamLoStop, -dInfinity);
+    dJointSetHingeParam(ji.id, dParamHiStop, hi < M_PI ? hi : dInfinity);
+    dJointSetHingeParam(ji.id, dParamLoStop, lo > -M_PI ? lo : -dInfinity);
+  }
+
   void beforeStep() override {
     const double h = w->config.time_step;
     const double warm_fraction = w->config.warm_start;
@@ -238,8 +253,7 @@ struct Robot::Impl final : StepHook {
         const Eigen::Vector3d& a = ji.axis_w;
         ji.applied_force = warm_fraction * ji.warm_force;
         ji.applied_torque = warm_fraction * (ji.warm_torque - a * a.dot(ji.warm_torque));
-        const bool near_stop = std::isfinite(lower[k]) && lower[k] > -M_PI && upper[k] < M_PI &&
-                               (q[k] < lower[k] + kStopMargin || q[k] > upper[k] - kStopMargin);
+        const bool near_stop = q[k] < lower[k] + kStopMargin || q[k] > upper[k] - kStopMargin;
         ji.applied_motor = 0.0;
         if (motor_fmax > 0.0 && !near_stop) {
           // At most half the bound, so that the solver keeps a range of at least half the
@@ -261,6 +275,7 @@ struct Robot::Impl final : StepHook {
         dBodyAddTorque(parent, -t.x(), -t.y(), -t.z());
       }
       if (hinge) {
+        if (ji.wide_limits) setWideStops(ji, k);
         dJointSetHingeParam(ji.id, dParamVel, motor_vel);
         dJointSetHingeParam(ji.id, dParamFMax, motor_fmax);
         dJointSetHingeParam(ji.id, dParamCFM, motor_cfm);
@@ -530,6 +545,8 @@ void Robot::Impl::build(const std::string& xml, const std::string& source) {
         // ODE applies the high stop first if lo > current hi: set in a safe order.
         dJointSetHingeParam(ji.id, dParamLoStop, lower[k]);
         dJointSetHingeParam(ji.id, dParamHiStop, upper[k]);
+      } else {
+        ji.wide_limits = std::isfinite(lower[k]) || std::isfinite(upper[k]);
       }
     }
     dJointSetFeedback(ji.id, &ji.feedback);

@@ -140,6 +140,62 @@ TEST(Robot, TorqueSaturatesAtTheEffortLimit) {
   }
 }
 
+// The pendulum of pendulumUrdf with the revolute limits [lower, upper] instead of [-3, 3].
+std::string pendulumWithLimits(double lower, double upper) {
+  std::string xml = walk::sim::test::pendulumUrdf(2.0, 0.5, 0.01, "revolute");
+  const std::string limits = "lower='-3' upper='3'";
+  const std::size_t at = xml.find(limits);
+  EXPECT_NE(at, std::string::npos);
+  std::ostringstream s;
+  s.precision(17);
+  s << "lower='" << lower << "' upper='" << upper << "'";
+  return xml.replace(at, limits.size(), s.str());
+}
+
+// Largest and final q of the passive pendulum over 2 s.
+std::pair<double, double> passiveSwing(double lower, double upper, double q0, bool largest) {
+  World world;
+  Robot robot(world, pendulumConfig(pendulumWithLimits(lower, upper), q0));
+  double extreme = q0;
+  for (int k = 0; k < 2000; ++k) {
+    world.step();
+    const double q = robot.jointPositions()[0];
+    extreme = largest ? std::max(extreme, q) : std::min(extreme, q);
+  }
+  return {extreme, robot.jointPositions()[0]};
+}
+
+TEST(Robot, HingeStopsBeyondPiHold) {
+  // ODE's hinge angle is wrapped into (-pi, pi]; stops outside that range are re-expressed in
+  // the wrapped angle every step. Started just past the top (q = +-3.3), gravity drives the bob
+  // on into the stop at +-4 rad and holds it there (without the stop it swings down to 2 pi).
+  const auto [high, high_end] = passiveSwing(-1.0, 4.0, 3.3, true);
+  EXPECT_LT(high, 4.0 + 0.03);
+  EXPECT_NEAR(high_end, 4.0, 0.02);
+  const auto [low, low_end] = passiveSwing(-4.0, 1.0, -3.3, false);
+  EXPECT_GT(low, -4.0 - 0.03);
+  EXPECT_NEAR(low_end, -4.0, 0.02);
+  // A range wider than a turn: the stop at 5 rad is met on the way down to 2 pi.
+  const auto [wide, wide_end] = passiveSwing(-5.0, 5.0, 3.3, true);
+  EXPECT_LT(wide, 5.0 + 0.03);
+  EXPECT_NEAR(wide_end, 5.0, 0.02);
+}
+
+TEST(Robot, WideHingeLimitsLetTheJointPassThroughPi) {
+  // A servo from 2.8 rad to 3.6 rad inside the limits [-1, 4]: no stop in the way at pi.
+  World world;
+  Robot robot(world, pendulumConfig(pendulumWithLimits(-1.0, 4.0), 2.8));
+  auto cmd = walk::sim::JointCommand::zero(Eigen::VectorXd::Constant(1, 3.6));
+  cmd.kp[0] = 2000.0;
+  cmd.kd[0] = 50.0;
+  ASSERT_TRUE(robot.setCommand(cmd));
+  for (int k = 0; k < 2000; ++k) world.step();
+  // Static deflection of the implicit PD against gravity: kp (3.6 - q) = m g l sin q.
+  const double q = robot.jointPositions()[0];
+  EXPECT_NEAR(cmd.kp[0] * (3.6 - q), 2.0 * kG * 0.5 * std::sin(q), 0.05);
+  EXPECT_NEAR(q, 3.6, 0.01);
+}
+
 TEST(Robot, JointOrderIsDocumentOrderAndFixedLinksMerge) {
   const std::string xml = R"(<robot name='tree'>
     <link name='a'><inertial><mass value='2'/><inertia ixx='1' iyy='1' izz='1' ixy='0' ixz='0' iyz='0'/></inertial></link>

@@ -6,9 +6,10 @@
 ///   - one ODE body per moving link, placed at the link's centre of mass with the link's
 ///     orientation; links attached by fixed joints are merged into their parent body (mass,
 ///     CoM and inertia combined by the parallel-axis theorem, collision shapes carried along);
-///   - revolute joints become hinges with position stops [lower, upper] (ODE honours stops
-///     inside (-pi, pi) only; wider ranges are unlimited), continuous joints hinges without
-///     stops, prismatic joints sliders with stops;
+///   - revolute joints become hinges with position stops [lower, upper] (ODE reads a hinge
+///     angle wrapped into (-pi, pi]: stops outside it are re-expressed in the wrapped angle
+///     before every step, so any range holds), continuous joints hinges without stops,
+///     prismatic joints sliders with stops;
 ///   - collision boxes, spheres, cylinders and capsules (a `<capsule radius length>` element,
 ///     `length` the cylindrical part, as Gazebo writes it) at their URDF offsets; meshes have no
 ///     collision shape;
