@@ -26,8 +26,8 @@ TerrainType terrainTypeFromName(const std::string& name) {
 
 namespace {
 // walk::require for a key of the terrain section.
-void require(bool ok, const std::string& field, const std::string& expected, double got) {
-  walk::require(ok, "terrain." + field, expected, got);
+void require(bool ok, const char* field, const char* expected, double got) {
+  if (!ok) walk::require(false, std::string("terrain.") + field, expected, got);
 }
 }  // namespace
 

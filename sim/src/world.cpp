@@ -24,8 +24,8 @@ StepMethod stepMethodFromName(const std::string& name) {
 namespace {
 
 // walk::require for a key of the world section.
-void require(bool ok, const std::string& field, const std::string& expected, double got) {
-  walk::require(ok, "world." + field, expected, got);
+void require(bool ok, const char* field, const char* expected, double got) {
+  if (!ok) walk::require(false, std::string("world.") + field, expected, got);
 }
 
 // ODE's random generator is process-wide; QuickStep above 8 sweeps reorders rows with it.

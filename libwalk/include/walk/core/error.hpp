@@ -8,6 +8,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace walk {
 
@@ -18,10 +19,11 @@ class Error : public std::runtime_error {
 };
 
 /// Throws walk::Error "<field>: expected <expected>, got <got>" unless ok (for checks of
-/// configuration structs; field is the key path, e.g. "world.time_step").
-void require(bool ok, const std::string& field, const std::string& expected, double got);
+/// configuration structs; field is the key path, e.g. "world.time_step"; got in its shortest
+/// round-trip text). Allocates only to throw.
+void require(bool ok, std::string_view field, std::string_view expected, double got);
 
 /// require(value finite and > 0, field, "a finite number > 0", value).
-void requirePositive(double value, const std::string& field);
+void requirePositive(double value, std::string_view field);
 
 }  // namespace walk

@@ -8,8 +8,9 @@
 /// form for exponents below -4 or at least `digits`). For 1 <= digits <= 15 and decimal
 /// exponents within about +-22 of `digits` (every value a robot log normally holds) it rounds
 /// after one multiplication by a power of ten, decided exactly (fma two-product, or a division
-/// and its exact remainder) when the product lies within rounding error of a tie, in about 14 ns, 2-3x faster than shortest round-trip text (bench_number_text);
-/// other values go to std::to_chars with the same precision, which is specified to match printf.
+/// and its exact remainder) when the product lies within rounding error of a tie, in about
+/// 14 ns, 2-3x faster than shortest round-trip text (bench_number_text); other values go to
+/// std::to_chars with the same precision, which is specified to match printf.
 
 namespace walk::text {
 
