@@ -103,9 +103,12 @@ struct Robot::Impl final : StepHook {
     Eigen::Vector3d applied_force = Eigen::Vector3d::Zero();
     Eigen::Vector3d applied_torque = Eigen::Vector3d::Zero();
     double applied_motor = 0.0;
-    // A hinge with a finite stop outside (-pi, pi): ODE reads its angle wrapped into
-    // (-pi, pi], so the stops are re-expressed in that wrapped angle before every step.
-    bool wide_limits = false;
+    // Hinge stops: ODE reads a hinge angle wrapped into one turn, so a hinge with finite
+    // limits gets its stops re-expressed in that wrapped angle whenever the whole turns
+    // between the unwrapped q and it change (stop_turns: those of the stops set in ODE).
+    bool has_stops = false;
+    double ode_angle = 0.0;  // ODE's (wrapped) hinge angle at the last readJoints()
+    double stop_turns = 0.0;
   };
   struct LinkInfo {
     std::string name;
@@ -174,29 +177,37 @@ struct Robot::Impl final : StepHook {
   // Reads q, qd (unwrapping hinge angles around the previous q).
   void readJoints() {
     for (std::size_t j = 0; j < joints.size(); ++j) {
-      const JointInfo& ji = joints[j];
+      JointInfo& ji = joints[j];
       const Eigen::Index k = static_cast<Eigen::Index>(j);
       if (ji.type == JointType::Prismatic) {
         q[k] = dJointGetSliderPosition(ji.id);
         qd[k] = dJointGetSliderPositionRate(ji.id);
       } else {
         const double a = dJointGetHingeAngle(ji.id);
+        ji.ode_angle = a;
         q[k] = q[k] + wrapToPi(a - q[k]);
         qd[k] = dJointGetHingeAngleRate(ji.id);
       }
     }
   }
 
-  // Sets the ODE stops of a wide-limit hinge for the coming step: the limits of the unwrapped
-  // q shifted by the turns between q and ODE's wrapped angle; a shifted stop outside (-pi, pi)
-  // is off for this step (the joint is then more than a turn's remainder away from it).
-  void setWideStops(const JointInfo& ji, Eigen::Index k) const {
-    const double shift = q[k] - dJointGetHingeAngle(ji.id);
+  // Sets ODE's stops of hinge k from its limits in the unwrapped q, shifted by the whole
+  // turns between q and ODE's wrapped angle a. A shifted low stop at or below -pi cannot be
+  // reached from a without a wrap and is off (likewise a high stop at or above pi); a stop
+  // beyond a on the far side of the wrap (the joint overshot it) stays on and pushes back.
+  // With both off the high stop goes to pi instead of +inf: ODE tests its stops only while
+  // one of them lies within [-pi, pi], and otherwise keeps the stop state of the last test.
+  void setHingeStops(const JointInfo& ji, Eigen::Index k) const {
+    const double shift = 2.0 * M_PI * ji.stop_turns;
     const double lo = lower[k] - shift, hi = upper[k] - shift;
-    // Low stop off first: ODE rejects a high stop below the current low stop.
-    dJointSetHingeParam(ji.id, dParamLoStop, -dInfinity);
-    dJointSetHingeParam(ji.id, dParamHiStop, hi < M_PI ? hi : dInfinity);
-    dJointSetHingeParam(ji.id, dParamLoStop, lo > -M_PI ? lo : -dInfinity);
+    const bool lo_on = lo > -M_PI, hi_on = hi < M_PI;
+    dJointSetHingeParam(ji.id, dParamLoStop, lo_on ? lo : -dInfinity);
+    dJointSetHingeParam(ji.id, dParamHiStop, hi_on ? hi : (lo_on ? dInfinity : M_PI));
+  }
+
+  // True within kStopMargin of (or beyond) a finite position limit of joint k.
+  bool nearStop(Eigen::Index k) const {
+    return q[k] < lower[k] + kStopMargin || q[k] > upper[k] - kStopMargin;
   }
 
   void beforeStep() override {
@@ -219,6 +230,11 @@ struct Robot::Impl final : StepHook {
           motor_vel = command.qd[k] + kp / s * (command.q[k] - q[k]);
           motor_cfm = 1.0 / s;
           motor_fmax = std::isfinite(limit) ? std::max(0.0, limit - std::abs(ff)) : dInfinity;
+          // At a stop ODE applies the motor's bound as a plain torque: an unlimited servo
+          // gets the explicit PD torque as its bound there instead of an infinite one.
+          if (!std::isfinite(motor_fmax) && nearStop(k)) {
+            motor_fmax = std::abs(kp * (command.q[k] - q[k]) + kd * (command.qd[k] - qd[k]));
+          }
         }
         tau[k] = ff;  // the motor part is added after the step
       } else {
@@ -253,7 +269,7 @@ struct Robot::Impl final : StepHook {
         const Eigen::Vector3d& a = ji.axis_w;
         ji.applied_force = warm_fraction * ji.warm_force;
         ji.applied_torque = warm_fraction * (ji.warm_torque - a * a.dot(ji.warm_torque));
-        const bool near_stop = q[k] < lower[k] + kStopMargin || q[k] > upper[k] - kStopMargin;
+        const bool near_stop = nearStop(k);
         ji.applied_motor = 0.0;
         if (motor_fmax > 0.0 && !near_stop) {
           // At most half the bound, so that the solver keeps a range of at least half the
@@ -275,7 +291,13 @@ struct Robot::Impl final : StepHook {
         dBodyAddTorque(parent, -t.x(), -t.y(), -t.z());
       }
       if (hinge) {
-        if (ji.wide_limits) setWideStops(ji, k);
+        if (ji.has_stops) {
+          const double turns = std::round((q[k] - ji.ode_angle) / (2.0 * M_PI));
+          if (turns != ji.stop_turns) {
+            ji.stop_turns = turns;
+            setHingeStops(ji, k);
+          }
+        }
         dJointSetHingeParam(ji.id, dParamVel, motor_vel);
         dJointSetHingeParam(ji.id, dParamFMax, motor_fmax);
         dJointSetHingeParam(ji.id, dParamCFM, motor_cfm);
@@ -541,13 +563,8 @@ void Robot::Impl::build(const std::string& xml, const std::string& source) {
       dJointAttach(ji.id, child.id, parent.id);
       dJointSetHingeAnchor(ji.id, anchor.x(), anchor.y(), anchor.z());
       dJointSetHingeAxis(ji.id, axis.x(), axis.y(), axis.z());
-      if (std::isfinite(lower[k]) && lower[k] > -M_PI && upper[k] < M_PI) {
-        // ODE applies the high stop first if lo > current hi: set in a safe order.
-        dJointSetHingeParam(ji.id, dParamLoStop, lower[k]);
-        dJointSetHingeParam(ji.id, dParamHiStop, upper[k]);
-      } else {
-        ji.wide_limits = std::isfinite(lower[k]) || std::isfinite(upper[k]);
-      }
+      ji.has_stops = std::isfinite(lower[k]) || std::isfinite(upper[k]);
+      if (ji.has_stops) setHingeStops(ji, k);  // at q = 0: no turns
     }
     dJointSetFeedback(ji.id, &ji.feedback);
   }

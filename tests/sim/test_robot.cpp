@@ -140,9 +140,10 @@ TEST(Robot, TorqueSaturatesAtTheEffortLimit) {
   }
 }
 
-// The pendulum of pendulumUrdf with the revolute limits [lower, upper] instead of [-3, 3].
-std::string pendulumWithLimits(double lower, double upper) {
-  std::string xml = walk::sim::test::pendulumUrdf(2.0, 0.5, 0.01, "revolute");
+// The pendulum of pendulumUrdf with the revolute limits [lower, upper] instead of [-3, 3]
+// (effort 0: unlimited).
+std::string pendulumWithLimits(double lower, double upper, double effort = 0.0) {
+  std::string xml = walk::sim::test::pendulumUrdf(2.0, 0.5, 0.01, "revolute", effort);
   const std::string limits = "lower='-3' upper='3'";
   const std::size_t at = xml.find(limits);
   EXPECT_NE(at, std::string::npos);
@@ -194,6 +195,70 @@ TEST(Robot, WideHingeLimitsLetTheJointPassThroughPi) {
   const double q = robot.jointPositions()[0];
   EXPECT_NEAR(cmd.kp[0] * (3.6 - q), 2.0 * kG * 0.5 * std::sin(q), 0.05);
   EXPECT_NEAR(q, 3.6, 0.01);
+}
+
+// Servo of the limited pendulum: to target_1 for 1 s, then to target_2 for 1 s; returns the
+// largest q and the final q; fails the test on a non-finite torque.
+std::pair<double, double> servoThereAndBack(double lower, double upper, double effort,
+                                            double q0, double target_1, double target_2,
+                                            walk::sim::StepMethod method) {
+  WorldConfig wc;
+  wc.method = method;
+  wc.iterations = 8;
+  World world(wc);
+  Robot robot(world, pendulumConfig(pendulumWithLimits(lower, upper, effort), q0));
+  auto cmd = walk::sim::JointCommand::zero(Eigen::VectorXd::Constant(1, target_1));
+  cmd.kp[0] = 2000.0;
+  cmd.kd[0] = 50.0;
+  double largest = q0;
+  for (double target : {target_1, target_2}) {
+    cmd.q[0] = target;
+    EXPECT_TRUE(robot.setCommand(cmd));
+    for (int k = 0; k < 1000; ++k) {
+      world.step();
+      largest = std::max(largest, robot.jointPositions()[0]);
+      EXPECT_TRUE(std::isfinite(robot.jointTorques()[0])) << "step " << k;
+      if (!std::isfinite(robot.jointTorques()[0])) return {largest, robot.jointPositions()[0]};
+    }
+  }
+  return {largest, robot.jointPositions()[0]};
+}
+
+TEST(Robot, HingeStopsAtPiReleaseTheJoint) {
+  // Limits exactly +-pi (what xacro's ${pi} gives): pushed into the stop and commanded back,
+  // the joint holds at pi and then returns (ODE must not keep a stale stop state).
+  for (auto method : {walk::sim::StepMethod::Dantzig, walk::sim::StepMethod::QuickStep}) {
+    const auto [largest, end] = servoThereAndBack(-M_PI, M_PI, 100.0, 2.8, 4.1, 0.0, method);
+    EXPECT_LT(largest, M_PI + 0.05);
+    EXPECT_GT(largest, M_PI - 0.05);
+    EXPECT_NEAR(end, 0.0, 0.02);
+  }
+}
+
+TEST(Robot, HingeStopsNearPiHoldAnOvershoot) {
+  // Stops at +-3.13 and a servo (100 N m) pushing to 4 rad: an overshoot past pi puts ODE's
+  // wrapped angle on the far side of the opposite stop; the stops follow the turn.
+  for (auto method : {walk::sim::StepMethod::Dantzig, walk::sim::StepMethod::QuickStep}) {
+    const auto [largest, end] = servoThereAndBack(-3.13, 3.13, 100.0, 2.5, 4.0, 4.0, method);
+    EXPECT_LT(largest, 3.13 + 0.05);
+    EXPECT_NEAR(end, 3.13, 0.03);
+  }
+}
+
+TEST(Robot, UnlimitedServoAtAStopStaysFinite) {
+  // No effort limit: ODE applies the motor's bound as a torque at a stop, which must not be
+  // infinite. Narrow and wide stops, the target beyond them. The stop is met at speed; the
+  // 8 QuickStep sweeps let it give by up to ~0.11 rad for a moment (Dantzig: exact).
+  for (auto method : {walk::sim::StepMethod::Dantzig, walk::sim::StepMethod::QuickStep}) {
+    const double give = method == walk::sim::StepMethod::Dantzig ? 0.05 : 0.15;
+    const auto [wide_max, wide_end] = servoThereAndBack(-1.0, 4.0, 0.0, 2.8, 5.0, 5.0, method);
+    EXPECT_LT(wide_max, 4.0 + give);
+    EXPECT_NEAR(wide_end, 4.0, 0.03);
+    const auto [narrow_max, narrow_end] =
+        servoThereAndBack(-3.0, 3.0, 0.0, 2.5, 3.6, 0.5, method);
+    EXPECT_LT(narrow_max, 3.0 + give);
+    EXPECT_NEAR(narrow_end, 0.5, 0.02);
+  }
 }
 
 TEST(Robot, JointOrderIsDocumentOrderAndFixedLinksMerge) {

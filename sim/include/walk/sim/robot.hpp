@@ -7,9 +7,11 @@
 ///     orientation; links attached by fixed joints are merged into their parent body (mass,
 ///     CoM and inertia combined by the parallel-axis theorem, collision shapes carried along);
 ///   - revolute joints become hinges with position stops [lower, upper] (ODE reads a hinge
-///     angle wrapped into (-pi, pi]: stops outside it are re-expressed in the wrapped angle
-///     before every step, so any range holds), continuous joints hinges without stops,
-///     prismatic joints sliders with stops;
+///     angle wrapped into one turn; the stops are re-expressed in it whenever the turns
+///     between it and the unwrapped q change, so ranges wider than +-pi and overshoots past
+///     pi hold), continuous joints hinges without stops, prismatic joints sliders with stops;
+///     a servo without an effort limit is bounded by its explicit PD torque at a stop (where
+///     ODE applies the motor's bound as a plain torque);
 ///   - collision boxes, spheres, cylinders and capsules (a `<capsule radius length>` element,
 ///     `length` the cylindrical part, as Gazebo writes it) at their URDF offsets; meshes have no
 ///     collision shape;
