@@ -86,9 +86,10 @@ int run(const std::vector<std::string>& args) {
     if (a == "--seed") {
       const std::string v = value();
       try {
-        std::size_t used = 0;
-        seed = std::stoull(v, &used);
-        if (used != v.size()) throw std::invalid_argument(v);
+        if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos) {
+          throw std::invalid_argument(v);
+        }
+        seed = std::stoull(v);
       } catch (const std::exception&) {
         throw walk::Error("--seed: expected a non-negative integer, got '" + v + "'");
       }
@@ -136,6 +137,7 @@ int run(const std::vector<std::string>& args) {
   if (csv_log) csv_log->close();
   std::ofstream out(json);
   out << walk::sim::summaryJson(scenario, result, log ? csv : "");
+  out.close();
   if (!out) throw walk::Error("cannot write '" + json + "'");
 
   std::printf("%s: %s, %.3f s simulated in %.3f s (%.1fx real time)%s%s\n",

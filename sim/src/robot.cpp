@@ -225,7 +225,9 @@ struct Robot::Impl final : StepHook {
       if (config.actuation == ActuatorMode::Servo) {
         const double ff = std::clamp(command.tau[k], -limit, limit);
         explicit_tau += ff;
-        if (kp > 0.0 || kd > 0.0) {
+        // A motor only for gains with a normal h kp + kd (a subnormal one would make the
+        // motor's CFM 1 / (h kp + kd) infinite).
+        if (std::isnormal(h * kp + kd)) {
           const double s = h * kp + kd;
           motor_vel = command.qd[k] + kp / s * (command.q[k] - q[k]);
           motor_cfm = 1.0 / s;
@@ -420,8 +422,15 @@ void Robot::Impl::build(const std::string& xml, const std::string& source) {
       } else {
         continue;  // meshes: no collision shape
       }
-      if (!(s.size.head<1>().minCoeff() > 0)) {
-        throw Error(source + ": link '" + it.link->name + "': collision shape with size <= 0");
+      // Dimensions ODE takes: box edges; sphere radius; cylinder radius and length (> 0); a
+      // capsule's cylindrical length may be 0 (a sphere).
+      const int used = s.kind == ShapeSpec::Box ? 3 : s.kind == ShapeSpec::Sphere ? 1 : 2;
+      const bool sizes_ok =
+          s.size.head(used).allFinite() && s.size.head(used).minCoeff() >= 0.0 &&
+          s.size[0] > 0.0 && (s.kind == ShapeSpec::Capsule || s.size.head(used).minCoeff() > 0.0);
+      if (!sizes_ok) {
+        throw Error(source + ": link '" + it.link->name +
+                    "': collision shape with a size that is not a finite number > 0");
       }
       b.shapes.push_back(s);
     }
@@ -478,6 +487,11 @@ void Robot::Impl::build(const std::string& xml, const std::string& source) {
   for (Eigen::Index k = 0; k < n; ++k) {
     urdf::JointConstSharedPtr j = model->getJoint(joint_names[static_cast<std::size_t>(k)]);
     if (j->limits) {
+      if (j->type != urdf::Joint::CONTINUOUS && j->limits->lower > j->limits->upper) {
+        throw Error(source + ": joint '" + j->name + "': limit lower " +
+                    std::to_string(j->limits->lower) + " is above upper " +
+                    std::to_string(j->limits->upper));
+      }
       if (j->type != urdf::Joint::CONTINUOUS && j->limits->lower < j->limits->upper) {
         lower[k] = j->limits->lower;
         upper[k] = j->limits->upper;
@@ -501,22 +515,33 @@ void Robot::Impl::build(const std::string& xml, const std::string& source) {
     total_mass += b.mass;
   }
 
-  // ODE bodies and geoms.
+  // ODE mass of each body, checked before any ODE body exists.
+  std::vector<dMass> ode_mass(bodies.size());
   for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
-    BodyInfo& b = bodies[bi];
-    b.id = dBodyCreate(w->world);
-    dMass m;
+    const BodyInfo& b = bodies[bi];
+    dMass& m = ode_mass[bi];
     dMassSetZero(&m);
     const Eigen::Matrix3d& I = b.inertia;
     dMassSetParameters(&m, b.mass, 0, 0, 0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2),
                        I(1, 2));
     if (!dMassCheck(&m)) {
       // Round-off on a nearly singular inertia: lift the diagonal slightly.
-      const double eps = 1e-9 + 1e-6 * I.trace();
+      const double eps = 1e-9 + 1e-6 * std::abs(I.trace());
       dMassSetParameters(&m, b.mass, 0, 0, 0, I(0, 0) + eps, I(1, 1) + eps, I(2, 2) + eps,
                          I(0, 1), I(0, 2), I(1, 2));
     }
-    dBodySetMass(b.id, &m);
+    if (!I.allFinite() || !dMassCheck(&m)) {
+      throw Error(source + ": link '" + b.link +
+                  "' (with the links fixed to it): inertia about the centre of mass is not "
+                  "positive definite");
+    }
+  }
+
+  // ODE bodies and geoms.
+  for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
+    BodyInfo& b = bodies[bi];
+    b.id = dBodyCreate(w->world);
+    dBodySetMass(b.id, &ode_mass[bi]);
     dBodySetGyroscopicMode(b.id, 1);
     for (const ShapeSpec& s : b.shapes) {
       dGeomID g = nullptr;
@@ -649,6 +674,9 @@ Robot::Robot(World& world, const RobotConfig& config) : impl_(std::make_unique<I
   m.qd = Eigen::VectorXd::Zero(n);
   m.tau = Eigen::VectorXd::Zero(n);
   for (const std::string& f : config.feet) {
+    if (m.link_index.count(f) == 0) {
+      throw Error("robot.feet: no link named '" + f + "' in " + source);
+    }
     const int l = linkIndex(f);
     m.feet.push_back(l);
     auto& b = m.bodies[static_cast<std::size_t>(m.links[static_cast<std::size_t>(l)].body)];

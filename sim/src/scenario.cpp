@@ -83,7 +83,7 @@ void loadTerrain(const ConfigNode& n, TerrainConfig& t) {
       n.optional("stair_start", t.stair_start);
       n.optional("stair_rise", t.stair_rise, NumberCheck::positive());
       n.optional("stair_run", t.stair_run, NumberCheck::positive());
-      n.optional("stair_count", t.stair_count, NumberCheck::atLeast(1));
+      n.optional("stair_count", t.stair_count, NumberCheck::between(1, kMaxStairCount));
       n.optional("stair_landing", t.stair_landing, NumberCheck::positive());
       n.optional("stair_width", t.stair_width, NumberCheck::positive());
       break;
@@ -101,10 +101,10 @@ void loadImu(const ConfigNode& n, ImuConfig& c) {
   n.optional("link", c.link);
   n.optional("position", c.position);
   n.optional("rpy", c.rpy);
-  n.optional("gyro_noise", c.gyro_noise, NumberCheck::nonNegative());
-  n.optional("gyro_bias", c.gyro_bias, NumberCheck::nonNegative());
-  n.optional("accel_noise", c.accel_noise, NumberCheck::nonNegative());
-  n.optional("accel_bias", c.accel_bias, NumberCheck::nonNegative());
+  n.optional("gyro_noise", c.gyro_noise, NumberCheck::between(0, 1e6));
+  n.optional("gyro_bias", c.gyro_bias, NumberCheck::between(0, 1e6));
+  n.optional("accel_noise", c.accel_noise, NumberCheck::between(0, 1e6));
+  n.optional("accel_bias", c.accel_bias, NumberCheck::between(0, 1e6));
 }
 
 void loadPush(const ConfigNode& n, Push& p) {
@@ -114,7 +114,7 @@ void loadPush(const ConfigNode& n, Push& p) {
   n.optional("point", p.point);
   n.required("direction", p.direction);
   if (p.direction.norm() == 0.0) n.fail("direction", "expected a non-zero vector");
-  n.required("magnitude", p.magnitude, NumberCheck::nonNegative());
+  n.required("magnitude", p.magnitude, NumberCheck::between(0, 1e9));
   n.required("start", p.start, NumberCheck::nonNegative());
   n.required("duration", p.duration, NumberCheck::positive());
 }
@@ -185,6 +185,12 @@ Scenario loadFrom(ConfigFile& file, const std::string& source, const std::string
   s.path = source;
   s.name = fs::path(source).stem().string();
   root.optional("name", s.name);
+  // The name names the log and summary files in the output folder.
+  if (s.name.empty() || s.name == "." || s.name == ".." ||
+      s.name.find_first_of("/\\") != std::string::npos) {
+    root.fail("name", "expected a file name (not empty, no '/', not '.' or '..'), got '" +
+                          s.name + "'");
+  }
   SimulationSetup& setup = s.setup;
   root.required("duration", setup.run.duration, NumberCheck::positive());
   root.optional("seed", setup.seed);

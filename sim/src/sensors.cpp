@@ -13,18 +13,23 @@ Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy) {
       .toRotationMatrix();
 }
 
+// Largest noise or bias standard deviation accepted (keeps sigma * N(0, 1) far from overflow).
+constexpr double kMaxImuSigma = 1e6;
+
 Sensors::Sensors(Robot& robot, const ImuConfig& imu, std::uint64_t seed)
     : robot_(&robot), config_(imu), rng_(seed) {
   for (const auto& [name, v] : {std::pair{"gyro_noise", imu.gyro_noise},
                                 std::pair{"gyro_bias", imu.gyro_bias},
                                 std::pair{"accel_noise", imu.accel_noise},
                                 std::pair{"accel_bias", imu.accel_bias}}) {
-    if (!(v >= 0.0) || !std::isfinite(v)) {
-      throw Error(std::string("sensors.imu.") + name + ": expected a number >= 0, got " +
-                  std::to_string(v));
-    }
+    require(v >= 0.0 && v <= kMaxImuSigma, std::string("sensors.imu.") + name,
+            "a number in [0, 1e6]", v);
   }
-  imu_link_ = imu.link.empty() ? 0 : robot.linkIndex(imu.link);
+  try {
+    imu_link_ = imu.link.empty() ? 0 : robot.linkIndex(imu.link);
+  } catch (const Error& e) {
+    throw Error(std::string("sensors.imu.link: ") + e.what());
+  }
   imu_offset_.translation() = imu.position;
   imu_offset_.linear() = rotationFromRpy(imu.rpy);
   robot.trackAcceleration(imu_link_);

@@ -21,6 +21,12 @@ std::string runStatusName(RunStatus status) {
 
 namespace {
 
+// Longest run, in time steps (keeps step counts far inside std::int64_t).
+constexpr double kMaxSteps = 1e12;
+
+// Largest push accepted [N].
+constexpr double kMaxPushForce = 1e9;
+
 // Whole number of steps in `period`, or an error naming the field.
 std::int64_t wholeSteps(double period, double h, const std::string& field) {
   const double k = period / h;
@@ -37,7 +43,8 @@ std::int64_t wholeSteps(double period, double h, const std::string& field) {
 }  // namespace
 
 void validate(const SimulationConfig& c, double h) {
-  require(c.duration > 0 && std::isfinite(c.duration), "duration", "a number > 0", c.duration);
+  require(c.duration >= h && c.duration <= kMaxSteps * h, "duration",
+          "at least one time step and at most 1e12 steps", c.duration);
   require(c.control_rate > 0 && std::isfinite(c.control_rate), "controller.rate", "a number > 0",
           c.control_rate);
   require(c.log_rate > 0 && std::isfinite(c.log_rate), "log.rate", "a number > 0", c.log_rate);
@@ -72,16 +79,23 @@ Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller>
   for (std::size_t i = 0; i < setup.pushes.size(); ++i) {
     const Push& p = setup.pushes[i];
     const std::string field = "disturbances[" + std::to_string(i) + "]";
-    require(p.magnitude >= 0 && std::isfinite(p.magnitude), field + ".magnitude",
-            "a number >= 0", p.magnitude);
-    require(p.start >= 0 && std::isfinite(p.start), field + ".start", "a number >= 0", p.start);
-    require(p.duration > 0 && std::isfinite(p.duration), field + ".duration", "a number > 0",
-            p.duration);
-    require(p.direction.norm() > 0 && p.direction.allFinite(), field + ".direction",
-            "a non-zero vector, |direction| =", p.direction.norm());
-    push_links_.push_back(p.link.empty() ? 0 : robot_->linkIndex(p.link));
+    require(p.magnitude >= 0 && p.magnitude <= kMaxPushForce, field + ".magnitude",
+            "a number in [0, 1e9]", p.magnitude);
+    require(p.start >= 0 && p.start < setup.run.duration, field + ".start",
+            "a time in [0, duration)", p.start);
+    require(p.duration >= h && std::isfinite(p.duration), field + ".duration",
+            "at least one time step", p.duration);
+    require(p.direction.allFinite() && p.direction.cwiseAbs().maxCoeff() > 0, field + ".direction",
+            "a finite non-zero vector, |direction| =", p.direction.norm());
+    try {
+      push_links_.push_back(p.link.empty() ? 0 : robot_->linkIndex(p.link));
+    } catch (const Error& e) {
+      throw Error(field + ".link: " + e.what());
+    }
+    // Steps [begin, end), the end clamped to the run (duration may be huge).
+    const double end = std::min(p.start + p.duration, setup.run.duration + h);
     push_begin_.push_back(std::llround(p.start / h));
-    push_end_.push_back(std::llround((p.start + p.duration) / h));
+    push_end_.push_back(std::llround(end / h));
   }
 
   const Eigen::Vector3d b = robot_->basePose().translation();

@@ -43,7 +43,8 @@ void validate(const TerrainConfig& c) {
     case TerrainType::Stairs:
       require(c.stair_rise > 0, "stair_rise", "a number > 0", c.stair_rise);
       require(c.stair_run > 0, "stair_run", "a number > 0", c.stair_run);
-      require(c.stair_count >= 1, "stair_count", "an integer >= 1", c.stair_count);
+      require(c.stair_count >= 1 && c.stair_count <= kMaxStairCount, "stair_count",
+              "an integer in [1, 1000]", c.stair_count);
       require(c.stair_landing > 0, "stair_landing", "a number > 0", c.stair_landing);
       require(c.stair_width > 0, "stair_width", "a number > 0", c.stair_width);
       require(std::isfinite(c.stair_start), "stair_start", "a finite number", c.stair_start);

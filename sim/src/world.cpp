@@ -53,6 +53,9 @@ void validate(const WorldConfig& c) {
           "a number > 0", c.contact.stiffness);
   require(c.contact.damping >= 0 && std::isfinite(c.contact.damping), "contact.damping",
           "a number >= 0", c.contact.damping);
+  require(std::isfinite(c.contact.cfm(c.time_step)), "contact.stiffness",
+          "stiffness and damping with a finite contact CFM 1 / (time_step stiffness + damping)",
+          c.contact.stiffness);
   require(c.contact.friction >= 0 && std::isfinite(c.contact.friction), "contact.friction",
           "a number >= 0", c.contact.friction);
   require(c.contact.max_contacts >= 1 && c.contact.max_contacts <= 64, "contact.max_contacts",

@@ -2,12 +2,14 @@
 // ODE robot's mass and CoM against walk::RobotModel.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <random>
 #include <sstream>
 
 #include "sim/sim_test_support.hpp"
+#include "support/error_of.hpp"
 #include "support/random_urdf.hpp"
 #include "walk/core/data_path.hpp"
 #include "walk/core/error.hpp"
@@ -114,6 +116,19 @@ TEST(Robot, ServoHoldsAgainstGravityWithTheStaticTorque) {
   // Static deflection of the implicit PD: kp (q_ref - q) = m g l sin q.
   EXPECT_NEAR(cmd.kp[0] * (0.4 - q), tau_g, 0.01 * tau_g);
   EXPECT_NEAR(robot.jointVelocities()[0], 0.0, 1e-6);
+}
+
+TEST(Robot, ServoWithSubnormalGainsStaysFinite) {
+  // h kp + kd underflows: no motor (its CFM would be infinite), no NaN.
+  World world;
+  Robot robot(world, pendulumConfig(walk::sim::test::pendulumUrdf(2.0, 0.5, 0.01), 0.5));
+  auto cmd = walk::sim::JointCommand::zero(Eigen::VectorXd::Constant(1, 0.0));
+  cmd.kp[0] = 5e-324;
+  cmd.kd[0] = 0.0;
+  ASSERT_TRUE(robot.setCommand(cmd));
+  for (int k = 0; k < 200; ++k) world.step();
+  EXPECT_TRUE(std::isfinite(robot.jointPositions()[0]));
+  EXPECT_TRUE(std::isfinite(robot.jointTorques()[0]));
 }
 
 TEST(Robot, TorqueSaturatesAtTheEffortLimit) {
@@ -313,9 +328,29 @@ TEST(Robot, BadUrdfGivesErrorsNamingTheProblem) {
   }
   rc.urdf_xml = "<robot name='x'><link name='a'/></rob";
   EXPECT_THROW(Robot(world, rc), walk::Error);
-  rc.urdf_xml = walk::sim::test::pendulumUrdf(1, 1, 0.1);
+  // Collision sizes (every dimension), inertia and limits are checked before ODE sees them.
+  const std::string good = walk::sim::test::pendulumUrdf(1, 1, 0.1, "revolute");
+  const auto withReplaced = [&good](const std::string& from, const std::string& to) {
+    std::string xml = good;
+    const std::size_t at = xml.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? xml : xml.replace(at, from.size(), to);
+  };
+  for (const auto& [from, to, message] : std::vector<std::array<std::string, 3>>{
+           {"<sphere radius='0.02'/>", "<box size='0.2 -0.2 0.2'/>", "collision shape"},
+           {"<sphere radius='0.02'/>", "<cylinder radius='0.02' length='-0.2'/>",
+            "collision shape"},
+           {"ixx='0.01'", "ixx='-1'", "not positive definite"},
+           {"ixy='0'", "ixy='1'", "not positive definite"},
+           {"lower='-3' upper='3'", "lower='1' upper='-1'", "limit lower"}}) {
+    rc.urdf_xml = withReplaced(from, to);
+    const std::string e = walk::test::errorOf([&] { Robot r(world, rc); });
+    EXPECT_NE(e.find(message), std::string::npos) << to << " -> " << e;
+  }
+  rc.urdf_xml = good;
   rc.feet = {"no_such_foot"};
-  EXPECT_THROW(Robot(world, rc), walk::Error);
+  EXPECT_NE(walk::test::errorOf([&] { Robot r(world, rc); }).find("robot.feet"),
+            std::string::npos);
   rc.feet.clear();
   rc.q = Eigen::VectorXd::Zero(3);
   EXPECT_THROW(Robot(world, rc), walk::Error);

@@ -219,6 +219,70 @@ controller: {type: passive}
   EXPECT_TRUE(contains(e, "disturbances[0].direction")) << e;
 }
 
+// The error of parsing a scenario and setting up its simulation ("" if none).
+std::string setupError(const std::string& yaml) {
+  try {
+    auto scenario = walk::sim::parseScenario(yaml, "bad.yaml", WALK_SOURCE_DIR,
+                                             ControllerRegistry::withBuiltins(), &shippedPosture);
+    walk::sim::Simulation sim(scenario.setup, std::move(scenario.controller));
+  } catch (const walk::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, OutOfRangeValuesAreRejectedWithTheirKey) {
+  EXPECT_EQ(setupError(kGood), "");
+  const auto expectKey = [](const std::string& extra, const std::string& key) {
+    const std::string e = setupError(std::string(kGood) + extra);
+    EXPECT_NE(e.find(key), std::string::npos) << extra << " -> " << e;
+  };
+  const auto withDuration = [](const std::string& duration) {
+    std::string good = kGood;
+    return good.replace(good.find("duration: 1.0"), 13, "duration: " + duration);
+  };
+  // Runs shorter than one step or too long to count in steps.
+  for (const char* d : {"1e300", "1e-9"}) {
+    const std::string e = setupError(withDuration(d));
+    EXPECT_NE(e.find("duration"), std::string::npos) << d << " -> " << e;
+  }
+  expectKey("name: ../escape\n", "name");
+  expectKey("terrain: {type: stairs, stair_count: 2147483647}\n", "terrain.stair_count");
+  expectKey("sensors: {imu: {accel_noise: 1.0e+308}}\n", "sensors.imu.accel_noise");
+  expectKey("sensors: {imu: {link: no_link}}\n", "sensors.imu.link");
+  expectKey("world: {contact: {stiffness: 5.0e-324, damping: 0}}\n", "world.contact.stiffness");
+  const std::string push = "disturbances: [{type: push, direction: [1, 0, 0], ";
+  expectKey(push + "magnitude: 1.0e+308, start: 0, duration: 0.1}]\n",
+            "disturbances[0].magnitude");
+  expectKey(push + "magnitude: 1, start: 5, duration: 0.1}]\n", "disturbances[0].start");
+  expectKey(push + "magnitude: 1, start: 0, duration: 0.0001}]\n", "disturbances[0].duration");
+  expectKey(push + "link: no_link, magnitude: 1, start: 0, duration: 0.1}]\n",
+            "disturbances[0].link");
+  std::string feet = kGood;
+  feet.replace(feet.find("feet: [FR_foot]"), 15, "feet: [no_foot]");
+  const std::string e = setupError(feet);
+  EXPECT_NE(e.find("robot.feet"), std::string::npos) << e;
+}
+
+TEST(Scenario, PushLongerThanTheRunActsToTheEnd) {
+  // A push lasting 1e17 s acts exactly like one lasting to the end of the run (its end in steps
+  // is clamped to the run instead of overflowing).
+  const auto baseX = [](const std::string& push_duration) {
+    std::string yaml = std::string(kGood) +
+                       "disturbances: [{type: push, direction: [1, 0, 0], magnitude: 20, "
+                       "start: 0.05, duration: " + push_duration + "}]\n";
+    yaml.replace(yaml.find("duration: 1.0"), 13, "duration: 0.2");
+    auto scenario = walk::sim::parseScenario(yaml, "push.yaml", WALK_SOURCE_DIR,
+                                             ControllerRegistry::withBuiltins(), &shippedPosture);
+    walk::sim::Simulation sim(scenario.setup, std::move(scenario.controller));
+    EXPECT_EQ(sim.run(nullptr).status, walk::sim::RunStatus::Completed);
+    return sim.robot().basePose().translation().x();
+  };
+  const double still = baseX("0.001"), through = baseX("0.15"), long_push = baseX("1e17");
+  EXPECT_GT(through - still, 1e-3);
+  EXPECT_EQ(long_push, through);
+}
+
 TEST(Scenario, ExplodingSetupIsStoppedByTheDivergenceCheck) {
   // A light pendulum on an explicit (torque-mode) PD far too stiff for the step: h sqrt(kp/I)
   // = 1e-3 sqrt(1e7 / 0.51) >> 2, so the joint oscillation grows without bound.

@@ -82,8 +82,13 @@ TEST(WalkSimCli, BadScenarioAndDivergenceExitNonZero) {
   std::string out;
   EXPECT_EQ(shell(kProgram.string() + " run " + (dir / "typo.yaml").string(), out), 1);
   EXPECT_NE(out.find("terain"), std::string::npos) << out;
-  EXPECT_EQ(shell(kProgram.string() + " run " + (dir / "typo.yaml").string() + " --seed x", out), 1);
-  EXPECT_NE(out.find("--seed"), std::string::npos) << out;
+  for (const char* seed : {"x", "-1", "+2"}) {
+    EXPECT_EQ(shell(kProgram.string() + " run " + (dir / "typo.yaml").string() + " --seed " + seed,
+                    out),
+              1)
+        << seed;
+    EXPECT_NE(out.find("--seed"), std::string::npos) << out;
+  }
   std::ofstream(dir / "pendulum.urdf") << walk::sim::test::pendulumUrdf(2.0, 0.5, 0.01);
   std::ofstream(dir / "explode.yaml")
       << "duration: 1\nrobot: {urdf: pendulum.urdf, base: fixed, base_position: [0, 0, 2],\n"

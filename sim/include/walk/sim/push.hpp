@@ -27,7 +27,7 @@ struct Push {
   double duration = 0.1;
 
   /// World force vector F [N].
-  Eigen::Vector3d force() const { return magnitude * direction.normalized(); }
+  Eigen::Vector3d force() const { return magnitude * direction.stableNormalized(); }
 };
 
 }  // namespace walk::sim

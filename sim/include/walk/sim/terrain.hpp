@@ -20,6 +20,9 @@ enum class TerrainType {
 };
 
 /// Terrain parameters; only the fields of the chosen type are used.
+/// Most stairs a terrain may have (each is one ODE box).
+inline constexpr int kMaxStairCount = 1000;
+
 struct TerrainConfig {
   /// Kind of ground.
   TerrainType type = TerrainType::Plane;
@@ -38,7 +41,7 @@ struct TerrainConfig {
   /// Stairs: depth of each step along x [m] (> 0).
   double stair_run = 0.3;
   /// Stairs: number of steps (>= 1); the top step extends `stair_landing` beyond the last riser.
-  int stair_count = 3;
+  int stair_count = 3;  ///< 1..kMaxStairCount
   /// Stairs: depth of the top landing [m] (> 0).
   double stair_landing = 1.0;
   /// Stairs: width along y, centred on y = 0 [m] (> 0).
