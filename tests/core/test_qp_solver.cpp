@@ -272,7 +272,73 @@ TEST(QpSolver, InfeasibleFamiliesDetected) {
       q.ux.setConstant(kInf);
       expectInfeasible(q, "Farkas seed " + std::to_string(seed), ipopt);
     }
+    // (e) a zero row whose bounds exclude 0 (0 >= 1), among random feasible rows.
+    {
+      auto q = test::makeRandomQp(n, n, seed);
+      q.C.row(2).setZero();
+      q.lb[2] = 1.0;
+      q.ub[2] = kInf;
+      expectInfeasible(q, "zero row seed " + std::to_string(seed), ipopt);
+    }
   }
+}
+
+// min 1/2 |x|^2 on n = 2 subject to the rows of C, lb <= C x <= ub.
+test::RandomQp tinyQp(const Eigen::MatrixXd& C, const Eigen::VectorXd& lb,
+                      const Eigen::VectorXd& ub) {
+  test::RandomQp q;
+  const Eigen::Index n = C.cols();
+  q.H = Eigen::MatrixXd::Identity(n, n);
+  q.g = Eigen::VectorXd::Zero(n);
+  q.C = C;
+  q.lb = lb;
+  q.ub = ub;
+  q.lx = Eigen::VectorXd::Constant(n, -kInf);
+  q.ux = Eigen::VectorXd::Constant(n, kInf);
+  return q;
+}
+
+TEST(QpSolver, HugeRowsAreSolvedOrRejected) {
+  // 1e150 x1 >= 1 is solved exactly; 1e155 x1 >= 1 (c'c overflows) is invalid input, never
+  // "optimal" at x = 0.
+  ActiveSetQpSolver as(2, 1);
+  QpResult r;
+  auto q = tinyQp((Eigen::MatrixXd(1, 2) << 1e150, 0.0).finished(),
+                  Eigen::VectorXd::Constant(1, 1.0), Eigen::VectorXd::Constant(1, kInf));
+  ASSERT_EQ(as.solve(q.ref(), r), QpStatus::Optimal);
+  EXPECT_NEAR(r.x[0] * 1e150, 1.0, 1e-12);
+  EXPECT_EQ(r.x[1], 0.0);
+  q.C(0, 0) = 1e155;
+  EXPECT_EQ(as.solve(q.ref(), r), QpStatus::InvalidInput);
+}
+
+TEST(QpSolver, ZeroRowsAreInfeasibleOnlyIfTheirBoundsExcludeZero) {
+  const Eigen::MatrixXd C = (Eigen::MatrixXd(2, 4) << 0, 0, 0, 0, -1.5124697484480709, 0, 0, 0)
+                                .finished();
+  const Eigen::VectorXd ub = (Eigen::VectorXd(2) << 0.75509606273847285, kInf).finished();
+  // 0 in [0.34, 0.76]: infeasible. (This problem once crashed Ipopt's restoration phase.)
+  auto q = tinyQp(C, (Eigen::VectorXd(2) << 0.34330818356066373, -0.016853679297990087).finished(),
+                  ub);
+  expectInfeasible(q, "zero row", true);
+  // 0 in [-1, 0.76]: the zero row is no constraint.
+  q.lb[0] = -1.0;
+  ActiveSetQpSolver as(4, 2);
+  QpResult r;
+  ASSERT_EQ(as.solve(q.ref(), r), QpStatus::Optimal);
+  EXPECT_LE(r.x.cwiseAbs().maxCoeff(), 1e-15);
+}
+
+TEST(QpSolver, RedundantEqualitiesAreNotCalledInfeasible) {
+  // x = 1 and 2 x = 2: consistent. The active set solves it; Ipopt cannot (more equalities
+  // than variables) and must not report it infeasible.
+  const Eigen::VectorXd b = (Eigen::VectorXd(2) << 1.0, 2.0).finished();
+  const auto q = tinyQp((Eigen::MatrixXd(2, 1) << 1.0, 2.0).finished(), b, b);
+  ActiveSetQpSolver as(1, 2);
+  IpoptQpSolver ipopt(1, 2);
+  QpResult r;
+  ASSERT_EQ(as.solve(q.ref(), r), QpStatus::Optimal);
+  EXPECT_NEAR(r.x[0], 1.0, 1e-12);
+  EXPECT_NE(ipopt.solve(q.ref(), r), QpStatus::Infeasible);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -554,6 +620,8 @@ TEST(QpSolver, NonConvexAndInvalidInputNeverNaN) {
     bad.H(2, 2) = -1.0;
     EXPECT_EQ(as.solve(bad.ref(), r), QpStatus::NotConvex);
     EXPECT_TRUE(r.x.allFinite());
+    EXPECT_EQ((r.active_constraints.array() != 0).count() + (r.active_bounds.array() != 0).count(),
+              0);
     EXPECT_EQ(ipopt.solve(bad.ref(), r), QpStatus::NotConvex);
     bad.H.setZero();  // positive semidefinite only
     EXPECT_EQ(as.solve(bad.ref(), r), QpStatus::NotConvex);

@@ -561,12 +561,17 @@ void GoldfarbIdnani::analyseRows() {
   }
   bool all_sparse = true;
   for (int j = 0; j < m_; ++j) {
+    // Pricing weight 1 / |c_j| (|c_j| by a scaled sum when c'c under- or overflows); a zero
+    // row gets weight 1, so that a violated one (0 outside [lb, ub]) is picked and found
+    // dependent on the empty active set: infeasible.
+    const double sq = w_.row_scale[j];
+    double norm = std::sqrt(sq);
+    if (w_.row_nnz[j] != 0 && !(sq > 0.0 && std::isfinite(sq))) norm = p_.C.row(j).stableNorm();
+    w_.row_scale[j] = w_.row_nnz[j] == 0 ? 1.0 : 1.0 / norm;
     if (w_.row_nnz[j] > kSparseRow) {
       w_.row_nnz[j] = -1;
       all_sparse = false;
     }
-    const double sq = w_.row_scale[j];
-    w_.row_scale[j] = sq > 0.0 ? 1.0 / std::sqrt(sq) : 0.0;
   }
   w_.all_rows_sparse = all_sparse;
   w_.cf_valid = false;
@@ -809,6 +814,7 @@ QpStatus GoldfarbIdnani::run(QpResult& result, bool warm_start, bool h_same, boo
   hot_ = hot;
   w_.hot_valid = false;
   w_.hot_count = hot ? w_.hot_count + 1 : 0;
+  state.head(m_ + n_).setZero();  // before any exit: finish() reads it
   if (!hot && !factorize(h_same)) {
     x.setZero();
     q_ = 0;
@@ -816,7 +822,6 @@ QpStatus GoldfarbIdnani::run(QpResult& result, bool warm_start, bool h_same, boo
     return QpStatus::NotConvex;
   }
   if (!c_same) analyseRows();
-  state.head(m_ + n_).setZero();
 
   if (hot) {
     // Hot start: the kept factorisation of the previous final active set; x and u of the
@@ -1086,6 +1091,8 @@ bool bitIdentical(const Eigen::MatrixXd& cache, const Eigen::Ref<const Eigen::Ma
 
 // Sizes, finiteness and lb <= ub; false for an invalid problem. H and C are checked for
 // finiteness only if they are not bit-identical to the cached (validated) ones.
+constexpr double kMaxRowEntry = 1e150;
+
 bool validProblem(const QpProblemRef& p, int nmax, int mmax, const QpSettings& s,
                   const ActiveSetQpSolver::Workspace& w, bool& h_same, bool& c_same) {
   const Eigen::Index n = p.g.size();
@@ -1097,7 +1104,9 @@ bool validProblem(const QpProblemRef& p, int nmax, int mmax, const QpSettings& s
   h_same = s.reuse_factorization && w.cached_n == n && bitIdentical(w.H_cached, p.H);
   c_same = s.reuse_factorization && w.cached_cm == m && w.cached_cn == n &&
            bitIdentical(w.C_cached, p.C);
-  if ((!h_same && !p.H.allFinite()) || !p.g.allFinite() || (!c_same && !p.C.allFinite()))
+  // Entries of C beyond kMaxRowEntry would overflow the squared norms of the method.
+  if ((!h_same && !p.H.allFinite()) || !p.g.allFinite() ||
+      (!c_same && m > 0 && !(p.C.cwiseAbs().maxCoeff() <= kMaxRowEntry)))
     return false;
   for (Eigen::Index j = 0; j < m; ++j) {
     if (std::isnan(p.lb[j]) || std::isnan(p.ub[j]) || p.lb[j] > p.ub[j]) return false;

@@ -168,7 +168,7 @@ IpoptQpSolver::IpoptQpSolver(int max_variables, int max_constraints, QpSettings 
   opts->SetNumericValue("constr_viol_tol", settings.tolerance);
   opts->SetNumericValue("acceptable_tol", 1e-8);
   opts->SetIntegerValue("max_iter", std::max(settings.max_iterations, 1));
-  opts->SetStringValue("mehrotra_algorithm", "yes");
+  opts->SetStringValue("dependency_detector", "mumps");
   opts->SetStringValue("hessian_constant", "yes");
   opts->SetStringValue("jac_c_constant", "yes");
   opts->SetStringValue("jac_d_constant", "yes");
@@ -227,8 +227,10 @@ QpStatus IpoptQpSolver::solve(const QpProblemRef& p, QpResult& result, bool warm
     case Ipopt::Solve_Succeeded:
     case Ipopt::Solved_To_Acceptable_Level: result.status = QpStatus::Optimal; break;
     case Ipopt::Infeasible_Problem_Detected:
-    case Ipopt::Restoration_Failed:
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: result.status = QpStatus::Infeasible; break;
+    case Ipopt::Restoration_Failed: result.status = QpStatus::Infeasible; break;
+    // More equality rows than variables: Ipopt gives up even when they are consistent
+    // (redundant), which says nothing on feasibility.
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: result.status = QpStatus::NumericalFailure; break;
     case Ipopt::Maximum_Iterations_Exceeded:
     case Ipopt::Maximum_CpuTime_Exceeded: result.status = QpStatus::IterationLimit; break;
     default: result.status = QpStatus::NumericalFailure; break;

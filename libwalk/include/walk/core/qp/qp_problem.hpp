@@ -18,7 +18,8 @@ enum class QpStatus {
   Infeasible,      ///< the constraints admit no point
   IterationLimit,  ///< stopped at the iteration limit; solution is the last iterate
   NotConvex,       ///< H is not (numerically) positive definite
-  InvalidInput,    ///< wrong sizes, lb > ub, or non-finite data
+  InvalidInput,    ///< wrong sizes, lb > ub, non-finite data, or (active-set backend) an
+                   ///< entry of C above 1e150 in magnitude
   NumericalFailure,  ///< the backend stopped on a numerical error (Ipopt backend only)
 };
 

@@ -104,6 +104,10 @@ class QpSolver {
 /// - Otherwise the previous active set is added to a fresh factorisation (O(n^2) per
 ///   constraint), the equality-constrained point computed, and constraints with negative
 ///   multipliers dropped before the dual iterations resume.
+/// A warm start from an IterationLimit solve resumes from its active set only: the constraint
+/// being added when the limit struck and its multiplier are not kept, so repeated warm solves
+/// with a small max_iterations need not make progress (they can alternate between two sets);
+/// give such a solve more iterations or solve cold.
 /// Cost per solve: one Cholesky factorisation (n^3/3) and one triangular inverse (n^3/6), skipped
 /// when H is bit-identical to the previous solve's (QpSettings::reuse_factorization), then
 /// O(n^2 + m n) per active-set change; the row analysis of C (norms, sparse rows) is skipped as
