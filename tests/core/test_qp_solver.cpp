@@ -629,7 +629,13 @@ TEST(QpSolver, NonConvexAndInvalidInputNeverNaN) {
   {
     auto bad = q;
     bad.lb[1] = bad.ub[1] + 1.0;
+    ASSERT_EQ(as.solve(q.ref(), r), QpStatus::Optimal);
     EXPECT_EQ(as.solve(bad.ref(), r), QpStatus::InvalidInput);
+    // Nothing of the optimal solve before is left to be mistaken for a solution.
+    EXPECT_EQ(r.x.cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ(r.objective, 0.0);
+    EXPECT_EQ(r.primal_residual, kInf);
+    EXPECT_EQ((r.active_constraints.array() != 0).count(), 0);
     EXPECT_EQ(ipopt.solve(bad.ref(), r), QpStatus::InvalidInput);
   }
   {

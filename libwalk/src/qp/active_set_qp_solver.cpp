@@ -1145,9 +1145,18 @@ int ActiveSetQpSolver::maxConstraints() const { return static_cast<int>(ws_->cx.
 QpStatus ActiveSetQpSolver::solve(const QpProblemRef& problem, QpResult& result, bool warm_start) {
   bool h_same = false, c_same = false;
   if (!validProblem(problem, maxVariables(), maxConstraints(), settings_, *ws_, h_same, c_same)) {
+    // Nothing of an earlier solve may look like the answer: vectors zeroed (not resized: no
+    // allocation), objective 0, residuals infinite.
     result.status = QpStatus::InvalidInput;
     result.iterations = 0;
-    if (result.x.size() == problem.g.size()) result.x.setZero();
+    result.hot_started = false;
+    result.objective = 0.0;
+    result.kkt_residual = result.primal_residual = kInf;
+    result.x.setZero();
+    result.y_constraints.setZero();
+    result.y_bounds.setZero();
+    result.active_constraints.setZero();
+    result.active_bounds.setZero();
     ws_->prev_q = 0;
     ws_->hot_valid = false;
     return QpStatus::InvalidInput;
