@@ -640,6 +640,18 @@ TEST(QpSolver, NonConvexAndInvalidInputNeverNaN) {
   }
   {
     auto bad = q;
+    bad.H(0, 1) += 1e-3;  // no longer symmetric
+    EXPECT_EQ(as.solve(bad.ref(), r), QpStatus::InvalidInput);
+    EXPECT_EQ(ipopt.solve(bad.ref(), r), QpStatus::InvalidInput);
+  }
+  {
+    auto bad = q;
+    bad.H = Eigen::Vector4d(1.0, 1.0, 1.0, 1e-20).asDiagonal();  // numerically singular
+    EXPECT_EQ(as.solve(bad.ref(), r), QpStatus::NotConvex);
+    EXPECT_EQ(ipopt.solve(bad.ref(), r), QpStatus::NotConvex);
+  }
+  {
+    auto bad = q;
     bad.g[0] = std::numeric_limits<double>::quiet_NaN();
     EXPECT_EQ(as.solve(bad.ref(), r), QpStatus::InvalidInput);
   }

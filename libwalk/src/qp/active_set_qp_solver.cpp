@@ -1105,7 +1105,7 @@ bool validProblem(const QpProblemRef& p, int nmax, int mmax, const QpSettings& s
   c_same = s.reuse_factorization && w.cached_cm == m && w.cached_cn == n &&
            bitIdentical(w.C_cached, p.C);
   // Entries of C beyond kMaxRowEntry would overflow the squared norms of the method.
-  if ((!h_same && !p.H.allFinite()) || !p.g.allFinite() ||
+  if ((!h_same && !(p.H.allFinite() && qpHessianSymmetric(p.H))) || !p.g.allFinite() ||
       (!c_same && m > 0 && !(p.C.cwiseAbs().maxCoeff() <= kMaxRowEntry)))
     return false;
   for (Eigen::Index j = 0; j < m; ++j) {

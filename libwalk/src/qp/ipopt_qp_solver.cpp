@@ -197,6 +197,7 @@ QpStatus IpoptQpSolver::solve(const QpProblemRef& p, QpResult& result, bool warm
   if (p.H.rows() != n || p.H.cols() != n || (m > 0 && p.C.cols() != n)) return invalid();
   if (p.lb.size() != m || p.ub.size() != m || p.lx.size() != n || p.ux.size() != n) return invalid();
   if (!p.H.allFinite() || !p.g.allFinite() || !p.C.allFinite()) return invalid();
+  if (!qpHessianSymmetric(p.H)) return invalid();
   for (Eigen::Index j = 0; j < m; ++j) {
     if (!(p.lb[j] <= p.ub[j]) || p.lb[j] >= inf || p.ub[j] <= -inf) return invalid();
   }
@@ -210,7 +211,8 @@ QpStatus IpoptQpSolver::solve(const QpProblemRef& p, QpResult& result, bool warm
   result.active_bounds = Eigen::VectorXi::Zero(n);
   // Convexity check shared with the active-set backend.
   Eigen::LLT<Eigen::MatrixXd> llt(p.H);
-  if (llt.info() != Eigen::Success) {
+  const Eigen::VectorXd l_diagonal = llt.matrixLLT().diagonal().cwiseAbs();
+  if (llt.info() != Eigen::Success || !(l_diagonal.minCoeff() > 1e-8 * l_diagonal.maxCoeff())) {
     result.status = QpStatus::NotConvex;
     return result.status;
   }

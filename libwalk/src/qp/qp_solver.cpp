@@ -1,9 +1,21 @@
 // Status names, backend parsing and the backend factory.
 #include <walk/core/qp/qp_solver.hpp>
 
+#include <cmath>
+
 #include <walk/core/error.hpp>
 
 namespace walk {
+
+bool qpHessianSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& H) {
+  const double tolerance = 1e-10 * H.cwiseAbs().maxCoeff();
+  for (Eigen::Index j = 0; j < H.cols(); ++j) {
+    for (Eigen::Index i = j + 1; i < H.rows(); ++i) {
+      if (!(std::abs(H(i, j) - H(j, i)) <= tolerance)) return false;
+    }
+  }
+  return true;
+}
 
 const char* toString(QpStatus status) {
   switch (status) {

@@ -18,8 +18,8 @@ enum class QpStatus {
   Infeasible,      ///< the constraints admit no point
   IterationLimit,  ///< stopped at the iteration limit; solution is the last iterate
   NotConvex,       ///< H is not (numerically) positive definite
-  InvalidInput,    ///< wrong sizes, lb > ub, non-finite data, or (active-set backend) an
-                   ///< entry of C above 1e150 in magnitude
+  InvalidInput,    ///< wrong sizes, lb > ub, non-finite data, H not symmetric, or
+                   ///< (active-set backend) an entry of C above 1e150 in magnitude
   NumericalFailure,  ///< the backend stopped on a numerical error (Ipopt backend only)
 };
 
@@ -36,6 +36,10 @@ struct QpProblemRef {
   Eigen::Ref<const Eigen::VectorXd> lx;  ///< (n x 1)
   Eigen::Ref<const Eigen::VectorXd> ux;  ///< (n x 1)
 };
+
+/// True if H (square, finite) is symmetric to 1e-10 of its largest entry; both backends take an
+/// H that is not as invalid input (the method reads one triangle, the KKT check all of H).
+bool qpHessianSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& H);
 
 /// Result of a solve; buffers sized once for the solver's maximum problem size.
 struct QpResult {
