@@ -640,6 +640,12 @@ TEST(QpSolver, NonConvexAndInvalidInputNeverNaN) {
   }
   {
     auto bad = q;
+    bad.lb[0] = 1e25;  // a lower bound beyond QpSettings::infinity
+    EXPECT_EQ(as.solve(bad.ref(), r), QpStatus::InvalidInput);
+    EXPECT_EQ(ipopt.solve(bad.ref(), r), QpStatus::InvalidInput);
+  }
+  {
+    auto bad = q;
     bad.H(0, 1) += 1e-3;  // no longer symmetric
     EXPECT_EQ(as.solve(bad.ref(), r), QpStatus::InvalidInput);
     EXPECT_EQ(ipopt.solve(bad.ref(), r), QpStatus::InvalidInput);

@@ -1110,11 +1110,11 @@ bool validProblem(const QpProblemRef& p, int nmax, int mmax, const QpSettings& s
     return false;
   for (Eigen::Index j = 0; j < m; ++j) {
     if (std::isnan(p.lb[j]) || std::isnan(p.ub[j]) || p.lb[j] > p.ub[j]) return false;
-    if (p.lb[j] == kInf || p.ub[j] == -kInf) return false;
+    if (p.lb[j] >= s.infinity || p.ub[j] <= -s.infinity) return false;  // as the Ipopt backend
   }
   for (Eigen::Index i = 0; i < n; ++i) {
     if (std::isnan(p.lx[i]) || std::isnan(p.ux[i]) || p.lx[i] > p.ux[i]) return false;
-    if (p.lx[i] == kInf || p.ux[i] == -kInf) return false;
+    if (p.lx[i] >= s.infinity || p.ux[i] <= -s.infinity) return false;
   }
   return true;
 }

@@ -41,7 +41,9 @@ struct QpSettings {
   /// normals when the part of J'n outside the active span is below this fraction of |J'n|
   /// (J = L^-T, H = LL'; the sine of the angle between n and the active span in the H^-1 metric).
   double dependence_tolerance = 1e-12;
-  /// Bounds with magnitude at or above this value are treated as infinite (no bound).
+  /// Bounds with magnitude at or above this value are treated as infinite: an upper bound at
+  /// or above it (a lower one at or below minus it) is no bound, a lower bound at or above it
+  /// (an upper one at or below minus it) is invalid input.
   double infinity = 1e20;
   /// Active-set backend: keep H and its factor J = L^-T from the last solve and skip the
   /// O(n^3) factorisation when the next H is bit-identical (costs 2 n^2 memory and an n^2
