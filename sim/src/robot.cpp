@@ -422,12 +422,12 @@ void Robot::Impl::build(const std::string& xml, const std::string& source) {
       } else {
         continue;  // meshes: no collision shape
       }
-      // Dimensions ODE takes: box edges; sphere radius; cylinder radius and length (> 0); a
-      // capsule's cylindrical length may be 0 (a sphere).
+      // Dimensions ODE takes (box edges; sphere radius; cylinder and capsule radius, length),
+      // all > 0 but a capsule's cylindrical length, which may be 0 (a sphere).
       const int used = s.kind == ShapeSpec::Box ? 3 : s.kind == ShapeSpec::Sphere ? 1 : 2;
-      const bool sizes_ok =
-          s.size.head(used).allFinite() && s.size.head(used).minCoeff() >= 0.0 &&
-          s.size[0] > 0.0 && (s.kind == ShapeSpec::Capsule || s.size.head(used).minCoeff() > 0.0);
+      const int positive = s.kind == ShapeSpec::Capsule ? 1 : used;
+      const bool sizes_ok = s.size.head(used).allFinite() && s.size.head(used).minCoeff() >= 0.0 &&
+                            s.size.head(positive).minCoeff() > 0.0;
       if (!sizes_ok) {
         throw Error(source + ": link '" + it.link->name +
                     "': collision shape with a size that is not a finite number > 0");
@@ -487,14 +487,16 @@ void Robot::Impl::build(const std::string& xml, const std::string& source) {
   for (Eigen::Index k = 0; k < n; ++k) {
     urdf::JointConstSharedPtr j = model->getJoint(joint_names[static_cast<std::size_t>(k)]);
     if (j->limits) {
-      if (j->type != urdf::Joint::CONTINUOUS && j->limits->lower > j->limits->upper) {
-        throw Error(source + ": joint '" + j->name + "': limit lower " +
-                    std::to_string(j->limits->lower) + " is above upper " +
-                    std::to_string(j->limits->upper));
-      }
-      if (j->type != urdf::Joint::CONTINUOUS && j->limits->lower < j->limits->upper) {
-        lower[k] = j->limits->lower;
-        upper[k] = j->limits->upper;
+      if (j->type != urdf::Joint::CONTINUOUS) {
+        if (j->limits->lower > j->limits->upper) {
+          throw Error(source + ": joint '" + j->name + "': limit lower " +
+                      std::to_string(j->limits->lower) + " is above upper " +
+                      std::to_string(j->limits->upper));
+        }
+        if (j->limits->lower < j->limits->upper) {  // lower = upper: no limits given
+          lower[k] = j->limits->lower;
+          upper[k] = j->limits->upper;
+        }
       }
       if (j->limits->effort > 0) effort[k] = j->limits->effort;
     }

@@ -101,10 +101,10 @@ void loadImu(const ConfigNode& n, ImuConfig& c) {
   n.optional("link", c.link);
   n.optional("position", c.position);
   n.optional("rpy", c.rpy);
-  n.optional("gyro_noise", c.gyro_noise, NumberCheck::between(0, 1e6));
-  n.optional("gyro_bias", c.gyro_bias, NumberCheck::between(0, 1e6));
-  n.optional("accel_noise", c.accel_noise, NumberCheck::between(0, 1e6));
-  n.optional("accel_bias", c.accel_bias, NumberCheck::between(0, 1e6));
+  n.optional("gyro_noise", c.gyro_noise, NumberCheck::between(0, kMaxImuSigma));
+  n.optional("gyro_bias", c.gyro_bias, NumberCheck::between(0, kMaxImuSigma));
+  n.optional("accel_noise", c.accel_noise, NumberCheck::between(0, kMaxImuSigma));
+  n.optional("accel_bias", c.accel_bias, NumberCheck::between(0, kMaxImuSigma));
 }
 
 void loadPush(const ConfigNode& n, Push& p) {
@@ -114,7 +114,7 @@ void loadPush(const ConfigNode& n, Push& p) {
   n.optional("point", p.point);
   n.required("direction", p.direction);
   if (p.direction.norm() == 0.0) n.fail("direction", "expected a non-zero vector");
-  n.required("magnitude", p.magnitude, NumberCheck::between(0, 1e9));
+  n.required("magnitude", p.magnitude, NumberCheck::between(0, kMaxPushForce));
   n.required("start", p.start, NumberCheck::nonNegative());
   n.required("duration", p.duration, NumberCheck::positive());
 }

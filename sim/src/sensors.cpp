@@ -13,9 +13,6 @@ Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy) {
       .toRotationMatrix();
 }
 
-// Largest noise or bias standard deviation accepted (keeps sigma * N(0, 1) far from overflow).
-constexpr double kMaxImuSigma = 1e6;
-
 Sensors::Sensors(Robot& robot, const ImuConfig& imu, std::uint64_t seed)
     : robot_(&robot), config_(imu), rng_(seed) {
   for (const auto& [name, v] : {std::pair{"gyro_noise", imu.gyro_noise},

@@ -24,9 +24,6 @@ namespace {
 // Longest run, in time steps (keeps step counts far inside std::int64_t).
 constexpr double kMaxSteps = 1e12;
 
-// Largest push accepted [N].
-constexpr double kMaxPushForce = 1e9;
-
 // Whole number of steps in `period`, or an error naming the field.
 std::int64_t wholeSteps(double period, double h, const std::string& field) {
   const double k = period / h;

@@ -516,9 +516,7 @@ bool GoldfarbIdnani::factorize(bool h_same) {
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L);
   if (llt.info() != Eigen::Success) return false;
   // A numerically singular H is reported as not convex.
-  const double dmax = L.diagonal().cwiseAbs().maxCoeff();
-  const double dmin = L.diagonal().cwiseAbs().minCoeff();
-  if (!(dmin > 1e-8 * dmax) || !std::isfinite(dmax)) return false;
+  if (!qpCholeskyFactorRegular(L)) return false;
   // J = L^-T (upper triangular) as the transpose of X = L^-1, whose column j solves L x = e_j by
   // forward substitution in axpy form down contiguous columns of L (R is free scratch here).
   auto X = w_.R.topLeftCorner(n_, n_);

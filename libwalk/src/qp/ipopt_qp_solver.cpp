@@ -211,8 +211,7 @@ QpStatus IpoptQpSolver::solve(const QpProblemRef& p, QpResult& result, bool warm
   result.active_bounds = Eigen::VectorXi::Zero(n);
   // Convexity check shared with the active-set backend.
   Eigen::LLT<Eigen::MatrixXd> llt(p.H);
-  const Eigen::VectorXd l_diagonal = llt.matrixLLT().diagonal().cwiseAbs();
-  if (llt.info() != Eigen::Success || !(l_diagonal.minCoeff() > 1e-8 * l_diagonal.maxCoeff())) {
+  if (llt.info() != Eigen::Success || !qpCholeskyFactorRegular(llt.matrixLLT())) {
     result.status = QpStatus::NotConvex;
     return result.status;
   }

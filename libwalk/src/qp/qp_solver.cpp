@@ -17,6 +17,12 @@ bool qpHessianSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& H) {
   return true;
 }
 
+bool qpCholeskyFactorRegular(const Eigen::Ref<const Eigen::MatrixXd>& L) {
+  const double dmax = L.diagonal().cwiseAbs().maxCoeff();
+  const double dmin = L.diagonal().cwiseAbs().minCoeff();
+  return dmin > 1e-8 * dmax && std::isfinite(dmax);
+}
+
 const char* toString(QpStatus status) {
   switch (status) {
     case QpStatus::Optimal: return "optimal";

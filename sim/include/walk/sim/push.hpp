@@ -11,6 +11,9 @@
 
 namespace walk::sim {
 
+/// Largest push force accepted [N].
+inline constexpr double kMaxPushForce = 1e9;
+
 /// One push.
 struct Push {
   /// Link pushed; empty means the base link.

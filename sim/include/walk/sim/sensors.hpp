@@ -28,6 +28,10 @@
 
 namespace walk::sim {
 
+/// Largest IMU noise or bias standard deviation accepted (keeps sigma * N(0, 1) far from
+/// overflow).
+inline constexpr double kMaxImuSigma = 1e6;
+
 /// IMU placement and noise.
 struct ImuConfig {
   /// Link carrying the IMU; empty means the base link.

@@ -19,10 +19,10 @@ enum class TerrainType {
   Rough,   ///< plane z = height plus a grid of boxes with seeded random top heights
 };
 
-/// Terrain parameters; only the fields of the chosen type are used.
 /// Most stairs a terrain may have (each is one ODE box).
 inline constexpr int kMaxStairCount = 1000;
 
+/// Terrain parameters; only the fields of the chosen type are used.
 struct TerrainConfig {
   /// Kind of ground.
   TerrainType type = TerrainType::Plane;

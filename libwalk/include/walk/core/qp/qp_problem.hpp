@@ -41,6 +41,10 @@ struct QpProblemRef {
 /// H that is not as invalid input (the method reads one triangle, the KKT check all of H).
 bool qpHessianSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& H);
 
+/// True if the Cholesky factor L of H (H = L L') is numerically regular: its smallest diagonal
+/// entry above 1e-8 of its largest, which is finite. Both backends report NotConvex otherwise.
+bool qpCholeskyFactorRegular(const Eigen::Ref<const Eigen::MatrixXd>& L);
+
 /// Result of a solve; buffers sized once for the solver's maximum problem size.
 struct QpResult {
   QpStatus status = QpStatus::InvalidInput;
