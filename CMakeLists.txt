@@ -36,6 +36,7 @@ add_subdirectory(models)
 add_subdirectory(planners)
 add_subdirectory(stabilizers)
 add_subdirectory(sim)
+add_subdirectory(runner)
 
 if(WALK_BUILD_TESTS)
   enable_testing()

@@ -1,9 +1,9 @@
 # Every tests/<component>/<name>.cpp is one GoogleTest executable <component>_<name>;
 # every tests/bench/<name>.cpp one Google Benchmark program bench_<name> (not run by ctest).
 include(GoogleTest)
-set(WALK_ALL_LIBS walk::core walk::models walk::planners walk::stabilizers walk::sim)
+set(WALK_ALL_LIBS walk::core walk::models walk::planners walk::stabilizers walk::sim walk::runner)
 
-foreach(component core models planners stabilizers sim)
+foreach(component core models planners stabilizers sim runner)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/*.cpp)
   foreach(src ${test_sources})
     get_filename_component(name ${src} NAME_WE)

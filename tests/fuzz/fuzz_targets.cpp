@@ -15,6 +15,7 @@
 #include "walk/planners/gait.hpp"
 #include "walk/planners/gait_scheduler.hpp"
 #include "walk/planners/pattern_generator.hpp"
+#include "walk/runner/controllers.hpp"
 #include "walk/sim/robot.hpp"
 #include "walk/sim/scenario.hpp"
 #include "walk/sim/simulation.hpp"
@@ -85,7 +86,7 @@ void footstepPlan(std::string_view input) {
 void scenario(std::string_view input) {
   const std::string directory = std::string(WALK_SOURCE_DIR) + "/sim/scenarios";
   sim::Scenario s = sim::parseScenario(std::string(input), "fuzz_scenario.yaml", directory,
-                                       sim::ControllerRegistry::withBuiltins(), &shippedPosture);
+                                       runner::controllerRegistry(), &shippedPosture);
   sim::Simulation simulation(s.setup, std::move(s.controller));
   for (int k = 0; k < kSimSteps; ++k) {
     if (!simulation.step()) break;  // fell, diverged or the controller failed: a clean stop

@@ -22,6 +22,7 @@
 #include "cli_program.hpp"
 #include "walk/core/error.hpp"
 #include "walk/models/robots.hpp"
+#include "walk/runner/controllers.hpp"
 #include "walk/sim/csv_log.hpp"
 #include "walk/sim/run_summary.hpp"
 #include "walk/sim/scenario.hpp"
@@ -82,7 +83,7 @@ int run(const RunOptions& options) {
   const auto& seed = options.seed;
   const auto& overrides = options.overrides;
   const bool dump = options.dump, log = !options.no_log;
-  const auto registry = walk::sim::ControllerRegistry::withBuiltins();
+  const auto registry = walk::runner::controllerRegistry();
   walk::sim::Scenario scenario =
       walk::sim::loadScenario(scenario_path, registry, &shippedPosture, overrides);
   if (seed) scenario.setup.seed = *seed;

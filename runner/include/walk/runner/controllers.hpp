@@ -1,0 +1,18 @@
+#pragma once
+/// \file
+/// The closed-loop controllers of walk::runner, registered by name for scenario files
+/// (controller.type), beside walk::sim's built-ins `passive` and `hold`:
+///   balance   position-controlled balance: state observer + zmp_admittance | dcm_feedback
+///             + whole-body IK (position_balance_controller.hpp)
+
+#include "walk/sim/controller.hpp"
+
+namespace walk::runner {
+
+/// Adds the runner's controllers to `registry`.
+void addControllers(sim::ControllerRegistry& registry);
+
+/// sim's built-ins and the runner's controllers: what walk-sim knows.
+sim::ControllerRegistry controllerRegistry();
+
+}  // namespace walk::runner

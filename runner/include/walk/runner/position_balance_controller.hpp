@@ -1,0 +1,107 @@
+#pragma once
+/// \file
+/// `balance`: the closed balance loop of a position-controlled legged robot in walk-sim.
+///
+///   sensors -> StateObserver (estimator, CoM, DCM, foot wrenches, support polygon)
+///           -> stabilizer (zmp_admittance | dcm_feedback) on a constant stance reference
+///           -> CoM target -> whole-body IK (feet at their stance poses, base upright)
+///           -> joint position servos (kp, kd at every simulation step).
+///
+/// Reference: the stance at the first sample: the CoM over the centre of the support polygon
+/// at its initial height, zero velocity, ZMP and DCM at the polygon centre; the sole targets are
+/// the initial sole poses levelled (roll and pitch removed); the base target is upright at the
+/// initial heading.
+///
+/// CoM target by the stabilizer's command:
+///  - ComPosition (zmp_admittance): x_d of the stabilizer.
+///  - Zmp (dcm_feedback): the LIPM driven by the desired ZMP p_d from the estimated CoM,
+///      a = w^2 (c_xy - p_d),   v_d <- v_d + dt a,   x_d <- x_d + dt v_d,
+///    so that a robot tracking x_d has its ZMP at p_d; and the feet realise p_d by foot
+///    admittance (foot_admittance.hpp; on by default for this command, off for ComPosition).
+/// The CoM height target is the reference's.
+///
+/// A failed estimate or stabilizer update holds the last joint command and reports Failed
+/// (the run stops with the reason); an IK target out of reach keeps the closest configuration.
+/// update() allocates nothing and never throws.
+///
+/// Published references (log columns ref_*): com_x, com_y (desired CoM), zmp_x, zmp_y (desired
+/// ZMP), zmp_meas_x, zmp_meas_y (filtered measured ZMP), com_est_x, com_est_y, dcm_est_x,
+/// dcm_est_y (estimated CoM and DCM).
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "walk/core/robot/robot_model.hpp"
+#include "walk/core/robot/whole_body_ik.hpp"
+#include "walk/runner/foot_admittance.hpp"
+#include "walk/runner/state_observer.hpp"
+#include "walk/sim/controller.hpp"
+#include "walk/stabilizers/dcm_feedback.hpp"
+#include "walk/stabilizers/zmp_admittance.hpp"
+
+namespace walk::runner {
+
+/// Configuration of the `balance` controller (scenario key controller.config).
+struct PositionBalanceConfig {
+  /// stabilizer.type: zmp_admittance | dcm_feedback.
+  std::string stabilizer = "zmp_admittance";
+  /// The stabilizer's gains (stabilizer.k_x, k_p, max_com_offset | k_p, k_i, integral_limit);
+  /// com_height, gravity and control_period are filled at reset() from the robot and the loop.
+  ZmpAdmittanceConfig zmp_admittance;
+  DcmFeedbackConfig dcm_feedback;
+  /// Key `observer`.
+  StateObserverConfig observer;
+  /// Key `foot_admittance` (its gains, and `enabled`: unset means on for a ZMP-command
+  /// stabilizer, off for a CoM-command one).
+  FootAdmittanceConfig foot_admittance;
+  std::optional<bool> foot_admittance_enabled;
+  /// Joint servo gains (key servo: {kp, kd}) [N m/rad, N m s/rad].
+  double servo_kp = 3000.0;
+  double servo_kd = 300.0;
+};
+
+/// Strict loading of controller.config (every key optional).
+void load(const ConfigNode& node, PositionBalanceConfig& config);
+
+class PositionBalanceController final : public sim::Controller {
+ public:
+  explicit PositionBalanceController(const PositionBalanceConfig& config = {});
+  ~PositionBalanceController() override;
+  std::string name() const override { return "balance"; }
+  /// Loads the URDF of the context, builds the observer, stabilizer and IK (throws walk::Error
+  /// on a bad robot, a gain that breaks the stabilizer's condition, or an unusable first sample).
+  void reset(const sim::ControllerContext& context, const sim::SensorData& sensors) override;
+  sim::ControlStatus update(const sim::SensorData& sensors, sim::JointCommand& command) override;
+  std::vector<std::string> referenceNames() const override;
+  const Eigen::VectorXd& references() const override { return references_; }
+  std::string failureMessage() const override { return failure_; }
+
+  const Stabilizer& stabilizer() const { return *stabilizer_; }
+  const StateObserver& observer() const { return *observer_; }
+
+ private:
+  sim::ControlStatus fail(const char* why);
+
+  PositionBalanceConfig config_;
+  std::unique_ptr<RobotModel> model_;
+  std::unique_ptr<StateObserver> observer_;
+  std::unique_ptr<Stabilizer> stabilizer_;
+  std::unique_ptr<WholeBodyIk> ik_;
+  std::optional<FootAdmittance> feet_admittance_;
+  double dt_ = 1e-3;
+  StabilizerInput input_;
+  StabilizerOutput output_;
+  std::array<Eigen::Vector2d, kStabilizerMaxFeet> sole_size_{};
+  std::vector<Eigen::Isometry3d> sole_targets_, feet_;
+  Eigen::Isometry3d base_target_ = Eigen::Isometry3d::Identity();
+  Eigen::Vector2d com_target_ = Eigen::Vector2d::Zero(), com_target_velocity_ = Eigen::Vector2d::Zero();
+  Eigen::VectorXd q_;
+  sim::JointCommand command_;
+  Eigen::VectorXd references_;
+  std::string failure_;
+  bool failed_ = false;
+};
+
+}  // namespace walk::runner

@@ -1,0 +1,22 @@
+#include "walk/runner/controllers.hpp"
+
+#include "walk/core/config/config_node.hpp"
+#include "walk/runner/position_balance_controller.hpp"
+
+namespace walk::runner {
+
+void addControllers(sim::ControllerRegistry& registry) {
+  registry.add("balance", [](const ConfigNode& config) -> std::unique_ptr<sim::Controller> {
+    PositionBalanceConfig c;
+    if (!config.isNull()) load(config, c);
+    return std::make_unique<PositionBalanceController>(c);
+  });
+}
+
+sim::ControllerRegistry controllerRegistry() {
+  sim::ControllerRegistry registry = sim::ControllerRegistry::withBuiltins();
+  addControllers(registry);
+  return registry;
+}
+
+}  // namespace walk::runner

@@ -1,0 +1,204 @@
+#include "walk/runner/position_balance_controller.hpp"
+
+#include <cmath>
+
+#include "walk/core/config/config_node.hpp"
+#include "walk/core/error.hpp"
+#include "walk/core/robot/kinematics.hpp"
+
+namespace walk::runner {
+
+void load(const ConfigNode& node, PositionBalanceConfig& config) {
+  if (node.isNull()) return;
+  if (const auto s = node.optionalChild("stabilizer")) {
+    config.stabilizer = s->choice("type", {"zmp_admittance", "dcm_feedback"});
+    if (config.stabilizer == "zmp_admittance") {
+      s->optional("k_x", config.zmp_admittance.k_x);
+      s->optional("k_p", config.zmp_admittance.k_p);
+      s->optional("max_com_offset", config.zmp_admittance.max_com_offset,
+                  NumberCheck::between(1e-6, 1.0));
+    } else {
+      s->optional("k_p", config.dcm_feedback.k_p, NumberCheck::between(1e-6, 1e3));
+      s->optional("k_i", config.dcm_feedback.k_i, NumberCheck::between(0.0, 1e3));
+      s->optional("integral_limit", config.dcm_feedback.integral_limit,
+                  NumberCheck::between(0.0, 10.0));
+    }
+  }
+  node.optional("observer", config.observer);
+  if (const auto f = node.optionalChild("foot_admittance")) {
+    bool enabled = true;
+    if (f->has("enabled")) {
+      f->required("enabled", enabled);
+      config.foot_admittance_enabled = enabled;
+    }
+    load(*f, config.foot_admittance);
+  }
+  if (const auto s = node.optionalChild("servo")) {
+    s->optional("kp", config.servo_kp, NumberCheck::between(0.0, 1e7));
+    s->optional("kd", config.servo_kd, NumberCheck::between(0.0, 1e6));
+  }
+}
+
+PositionBalanceController::PositionBalanceController(const PositionBalanceConfig& config)
+    : config_(config) {}
+
+PositionBalanceController::~PositionBalanceController() = default;
+
+std::vector<std::string> PositionBalanceController::referenceNames() const {
+  return {"com_x",      "com_y",      "zmp_x",     "zmp_y",     "zmp_meas_x",
+          "zmp_meas_y", "com_est_x",  "com_est_y", "dcm_est_x", "dcm_est_y"};
+}
+
+void PositionBalanceController::reset(const sim::ControllerContext& context,
+                                      const sim::SensorData& sensors) {
+  if (context.robot.base != BaseType::Floating) {
+    throw Error("controller balance: needs a floating-base robot");
+  }
+  if (context.robot.feet.empty()) {
+    throw Error("controller balance: the robot has no foot force sensors (robot.feet)");
+  }
+  model_ = std::make_unique<RobotModel>(RobotModel::fromUrdfFile(context.urdf));
+  if (model_->legs().size() != context.robot.feet.size()) {
+    throw Error("controller balance: robot.feet names " +
+                std::to_string(context.robot.feet.size()) + " feet but the model has " +
+                std::to_string(model_->legs().size()) + " legs");
+  }
+  // Feet in the model's leg order must be the sensors' order (WholeBodyIk takes legs order).
+  for (std::size_t i = 0; i < model_->legs().size(); ++i) {
+    if (model_->legs()[i].foot_frame != context.robot.feet[i]) {
+      throw Error("controller balance: robot.feet[" + std::to_string(i) + "] is '" +
+                  context.robot.feet[i] + "' but leg " + std::to_string(i) + " ends at '" +
+                  model_->legs()[i].foot_frame + "' (list the feet in the legs' order)");
+    }
+  }
+  dt_ = context.control_period;
+  observer_ = std::make_unique<StateObserver>(*model_, context.robot.feet, config_.observer);
+  if (observer_->reset(sensors) != EstimatorStatus::Ok) {
+    throw Error("controller balance: the first sensor sample is unusable (non-finite)");
+  }
+  const ObservedState& s = observer_->state();
+  if (s.contacts == 0 || observer_->supportPolygon().empty()) {
+    throw Error("controller balance: no foot is in contact at the start");
+  }
+  const double com_height = s.com.z() - s.ground_height;
+  try {
+    if (config_.stabilizer == "zmp_admittance") {
+      ZmpAdmittanceConfig c = config_.zmp_admittance;
+      c.com_height = com_height;
+      c.gravity = config_.observer.gravity;
+      c.control_period = dt_;
+      stabilizer_ = std::make_unique<ZmpAdmittance>(c);
+    } else {
+      DcmFeedbackConfig c = config_.dcm_feedback;
+      c.com_height = com_height;
+      c.gravity = config_.observer.gravity;
+      c.control_period = dt_;
+      stabilizer_ = std::make_unique<DcmFeedback>(c);
+    }
+  } catch (const Error& e) {
+    throw Error(std::string("controller.config.stabilizer: ") + e.what());
+  }
+  const bool zmp_command = stabilizer_->command() == StabilizerCommand::Zmp;
+  if (config_.foot_admittance_enabled.value_or(zmp_command)) {
+    feet_admittance_.emplace(config_.foot_admittance);
+  } else {
+    feet_admittance_.reset();
+  }
+
+  IkSettings ik;
+  ik.restarts = 0;
+  ik.max_iterations = 20;
+  ik.position_tolerance = 1e-9;
+  ik.orientation_tolerance = 1e-9;
+  ik_ = std::make_unique<WholeBodyIk>(*model_, ik);
+
+  // The stance reference.
+  const Eigen::Vector2d centre = observer_->supportPolygon().centroid();
+  StabilizerReference& ref = input_.reference;
+  ref.com_position = Eigen::Vector3d(centre.x(), centre.y(), s.com.z());
+  ref.com_velocity.setZero();
+  ref.zmp = centre;
+  ref.dcm = centre;
+  const int feet = s.foot_count;
+  sole_targets_.resize(static_cast<std::size_t>(feet));
+  feet_.resize(static_cast<std::size_t>(feet));
+  for (int i = 0; i < feet; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Eigen::Isometry3d& sole = s.soles[k];
+    const double yaw = std::atan2(sole.linear()(1, 0), sole.linear()(0, 0));
+    Eigen::Isometry3d level = Eigen::Isometry3d::Identity();
+    level.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    level.translation() = sole.translation();
+    sole_targets_[k] = level;
+    sole_size_[k] = Eigen::Vector2d(model_->legs()[k].sole_length, model_->legs()[k].sole_width);
+  }
+  const Eigen::Matrix3d& rb = s.base.linear();
+  const double base_yaw = std::atan2(rb(1, 0), rb(0, 0));
+  base_target_ = s.base;
+  base_target_.linear() = Eigen::AngleAxisd(base_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  com_target_ = s.com.head<2>();
+  com_target_velocity_.setZero();
+  q_ = sensors.q;
+  stabilizer_->reset();
+  if (feet_admittance_) feet_admittance_->reset();
+
+  command_ = sim::JointCommand::zero(sensors.q);
+  command_.kp.setConstant(config_.servo_kp);
+  command_.kd.setConstant(config_.servo_kd);
+  references_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(referenceNames().size()));
+  failed_ = false;
+  failure_.clear();
+}
+
+sim::ControlStatus PositionBalanceController::fail(const char* why) {
+  if (!failed_) {
+    failed_ = true;
+    failure_ = std::string("controller balance: ") + why;  // once: allocation accepted here
+  }
+  return sim::ControlStatus::Failed;
+}
+
+sim::ControlStatus PositionBalanceController::update(const sim::SensorData& sensors,
+                                                     sim::JointCommand& command) {
+  command = command_;  // the last good command unless this tick succeeds
+  if (failed_) return sim::ControlStatus::Failed;
+  if (observer_->update(sensors, dt_) != EstimatorStatus::Ok) {
+    return fail("state estimation failed (non-finite or missing sensor data)");
+  }
+  // No foot loaded (before the first contact forces, or in the air): nothing to balance on;
+  // the last posture is held.
+  if (observer_->state().contacts == 0) return sim::ControlStatus::Ok;
+  observer_->fill(input_);
+  if (stabilizer_->update(input_, output_) != StabilizerStatus::Ok) {
+    return fail(describe(output_.failure));
+  }
+  const ObservedState& s = observer_->state();
+  Eigen::Vector3d com = output_.com_position;
+  if (stabilizer_->command() == StabilizerCommand::Zmp) {
+    const Eigen::Vector2d a = s.omega * s.omega * (s.com.head<2>() - output_.zmp);
+    com_target_velocity_ += dt_ * a;
+    com_target_ += dt_ * com_target_velocity_;
+    com.head<2>() = com_target_;
+    com.z() = input_.reference.com_position.z();
+  }
+  if (feet_admittance_) {
+    feet_admittance_->update(output_.zmp, s.feet, s.soles, sole_size_, s.foot_count, dt_);
+    for (std::size_t k = 0; k < feet_.size(); ++k) {
+      feet_[k] = feet_admittance_->apply(static_cast<int>(k), sole_targets_[k]);
+    }
+  } else {
+    for (std::size_t k = 0; k < feet_.size(); ++k) feet_[k] = sole_targets_[k];
+  }
+  const IkResult ik = ik_->solveCom(com, base_target_, feet_, q_, 1e-7, 8);
+  if (ik.status == IkStatus::InvalidInput || !q_.allFinite()) {
+    return fail("whole-body IK got a non-finite target");
+  }
+  command_.q = q_;
+  command = command_;
+
+  references_ << com.x(), com.y(), output_.zmp.x(), output_.zmp.y(), s.zmp.x(), s.zmp.y(),
+      s.com.x(), s.com.y(), s.dcm.x(), s.dcm.y();
+  return sim::ControlStatus::Ok;
+}
+
+}  // namespace walk::runner
