@@ -11,17 +11,25 @@ namespace walk::runner {
 void load(const ConfigNode& node, PositionBalanceConfig& config) {
   if (node.isNull()) return;
   if (const auto s = node.optionalChild("stabilizer")) {
-    config.stabilizer = s->choice("type", {"zmp_admittance", "dcm_feedback"});
+    config.stabilizer = s->choice("type", {"zmp_admittance", "dcm_feedback", "hip_strategy"});
+    const auto dcm_gains = [&](DcmFeedbackConfig& c) {
+      s->optional("k_p", c.k_p, NumberCheck::between(1e-6, 1e3));
+      s->optional("k_i", c.k_i, NumberCheck::between(0.0, 1e3));
+      s->optional("integral_limit", c.integral_limit, NumberCheck::between(0.0, 10.0));
+    };
     if (config.stabilizer == "zmp_admittance") {
       s->optional("k_x", config.zmp_admittance.k_x);
       s->optional("k_p", config.zmp_admittance.k_p);
       s->optional("max_com_offset", config.zmp_admittance.max_com_offset,
                   NumberCheck::between(1e-6, 1.0));
+    } else if (config.stabilizer == "dcm_feedback") {
+      dcm_gains(config.dcm_feedback);
     } else {
-      s->optional("k_p", config.dcm_feedback.k_p, NumberCheck::between(1e-6, 1e3));
-      s->optional("k_i", config.dcm_feedback.k_i, NumberCheck::between(0.0, 1e3));
-      s->optional("integral_limit", config.dcm_feedback.integral_limit,
-                  NumberCheck::between(0.0, 10.0));
+      HipStrategyConfig& h = config.hip_strategy;
+      dcm_gains(h.dcm);
+      s->optional("return_stiffness", h.return_stiffness, NumberCheck::between(0.0, 1e4));
+      s->optional("return_damping", h.return_damping, NumberCheck::between(0.0, 1e4));
+      s->optional("max_tilt", h.max_tilt, NumberCheck::between(1e-3, 1.4));
     }
   }
   node.optional("observer", config.observer);
@@ -33,11 +41,31 @@ void load(const ConfigNode& node, PositionBalanceConfig& config) {
     }
     load(*f, config.foot_admittance);
   }
+  node.optional("max_com_offset", config.max_com_offset, NumberCheck::between(1e-6, 1.0));
   if (const auto s = node.optionalChild("servo")) {
     s->optional("kp", config.servo_kp, NumberCheck::between(0.0, 1e7));
     s->optional("kd", config.servo_kd, NumberCheck::between(0.0, 1e6));
   }
 }
+
+namespace {
+
+// Rotational inertia of the base body (the trunk) about the whole-body CoM, about world x and y
+// [kg m^2]: its own inertia plus m d^2 (parallel axes).
+Eigen::Vector2d trunkInertia(const RobotModel& model, const Eigen::VectorXd& q,
+                             const Eigen::Isometry3d& base) {
+  RobotData data(model);
+  forwardKinematics(model, data, base, q);
+  const Eigen::Vector3d c = centerOfMass(model, data);
+  const Body& trunk = model.bodies().front();
+  const Eigen::Matrix3d R = data.body_pose.front().linear();
+  const Eigen::Matrix3d inertia = R * trunk.inertia * R.transpose();
+  const Eigen::Vector3d d = data.body_com.front() - c;
+  return Eigen::Vector2d(inertia(0, 0) + trunk.mass * (d.y() * d.y() + d.z() * d.z()),
+                         inertia(1, 1) + trunk.mass * (d.x() * d.x() + d.z() * d.z()));
+}
+
+}  // namespace
 
 PositionBalanceController::PositionBalanceController(const PositionBalanceConfig& config)
     : config_(config) {}
@@ -46,7 +74,8 @@ PositionBalanceController::~PositionBalanceController() = default;
 
 std::vector<std::string> PositionBalanceController::referenceNames() const {
   return {"com_x",      "com_y",      "zmp_x",     "zmp_y",     "zmp_meas_x",
-          "zmp_meas_y", "com_est_x",  "com_est_y", "dcm_est_x", "dcm_est_y"};
+          "zmp_meas_y", "com_est_x",  "com_est_y", "dcm_est_x", "dcm_est_y",
+          "cmp_x",      "cmp_y",      "trunk_roll", "trunk_pitch"};
 }
 
 void PositionBalanceController::reset(const sim::ControllerContext& context,
@@ -88,12 +117,20 @@ void PositionBalanceController::reset(const sim::ControllerContext& context,
       c.gravity = config_.observer.gravity;
       c.control_period = dt_;
       stabilizer_ = std::make_unique<ZmpAdmittance>(c);
-    } else {
+    } else if (config_.stabilizer == "dcm_feedback") {
       DcmFeedbackConfig c = config_.dcm_feedback;
       c.com_height = com_height;
       c.gravity = config_.observer.gravity;
       c.control_period = dt_;
       stabilizer_ = std::make_unique<DcmFeedback>(c);
+    } else {
+      HipStrategyConfig c = config_.hip_strategy;
+      c.dcm.com_height = com_height;
+      c.dcm.gravity = config_.observer.gravity;
+      c.dcm.control_period = dt_;
+      c.mass = model_->totalMass();
+      c.trunk_inertia = trunkInertia(*model_, sensors.q, s.base);
+      stabilizer_ = std::make_unique<HipStrategy>(c);
     }
   } catch (const Error& e) {
     throw Error(std::string("controller.config.stabilizer: ") + e.what());
@@ -135,7 +172,8 @@ void PositionBalanceController::reset(const sim::ControllerContext& context,
   const Eigen::Matrix3d& rb = s.base.linear();
   const double base_yaw = std::atan2(rb(1, 0), rb(0, 0));
   base_target_ = s.base;
-  base_target_.linear() = Eigen::AngleAxisd(base_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  base_upright_ = Eigen::AngleAxisd(base_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  base_target_.linear() = base_upright_;
   com_target_ = s.com.head<2>();
   com_target_velocity_.setZero();
   q_ = sensors.q;
@@ -175,9 +213,18 @@ sim::ControlStatus PositionBalanceController::update(const sim::SensorData& sens
   const ObservedState& s = observer_->state();
   Eigen::Vector3d com = output_.com_position;
   if (stabilizer_->command() == StabilizerCommand::Zmp) {
-    const Eigen::Vector2d a = s.omega * s.omega * (s.com.head<2>() - output_.zmp);
+    const Eigen::Vector2d a = s.omega * s.omega * (s.com.head<2>() - output_.cmp);
     com_target_velocity_ += dt_ * a;
     com_target_ += dt_ * com_target_velocity_;
+    // The model's CoM stays within max_com_offset of the estimate: when the real ZMP cannot
+    // follow (a foot tipping over its edge), the integration would otherwise run away.
+    const Eigen::Vector2d offset = com_target_ - s.com.head<2>();
+    const double limit = config_.max_com_offset;
+    const Eigen::Vector2d limited = offset.cwiseMax(-limit).cwiseMin(limit);
+    if (limited != offset) {
+      com_target_ = s.com.head<2>() + limited;
+      com_target_velocity_ = s.com_velocity.head<2>();
+    }
     com.head<2>() = com_target_;
     com.z() = input_.reference.com_position.z();
   }
@@ -189,6 +236,12 @@ sim::ControlStatus PositionBalanceController::update(const sim::SensorData& sens
   } else {
     for (std::size_t k = 0; k < feet_.size(); ++k) feet_[k] = sole_targets_[k];
   }
+  if (output_.has_trunk_tilt) {
+    base_target_.linear() = (Eigen::AngleAxisd(output_.trunk_tilt.x(), Eigen::Vector3d::UnitX()) *
+                             Eigen::AngleAxisd(output_.trunk_tilt.y(), Eigen::Vector3d::UnitY()))
+                                .toRotationMatrix() *
+                            base_upright_;
+  }
   const IkResult ik = ik_->solveCom(com, base_target_, feet_, q_, 1e-7, 8);
   if (ik.status == IkStatus::InvalidInput || !q_.allFinite()) {
     return fail("whole-body IK got a non-finite target");
@@ -197,7 +250,9 @@ sim::ControlStatus PositionBalanceController::update(const sim::SensorData& sens
   command = command_;
 
   references_ << com.x(), com.y(), output_.zmp.x(), output_.zmp.y(), s.zmp.x(), s.zmp.y(),
-      s.com.x(), s.com.y(), s.dcm.x(), s.dcm.y();
+      s.com.x(), s.com.y(), s.dcm.x(), s.dcm.y(), output_.cmp.x(), output_.cmp.y(),
+      output_.has_trunk_tilt ? output_.trunk_tilt.x() : 0.0,
+      output_.has_trunk_tilt ? output_.trunk_tilt.y() : 0.0;
   return sim::ControlStatus::Ok;
 }
 

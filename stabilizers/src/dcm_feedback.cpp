@@ -69,6 +69,9 @@ StabilizerStatus DcmFeedback::update(const StabilizerInput& input, StabilizerOut
   output.measured_zmp = measuredZmp(input, measured) ? measured : r.zmp;
   output.has_foot_wrenches = false;
   output.zmp_clamped = clamped;
+  output.unclamped_zmp = unclamped;
+  output.cmp = zmp;
+  output.has_trunk_tilt = false;
   output.status = StabilizerStatus::Ok;
   output.failure = StabilizerFailure::None;
   last_ = output;

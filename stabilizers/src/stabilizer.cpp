@@ -83,6 +83,15 @@ void holdStabilizerOutput(const StabilizerOutput* last, const StabilizerInput& i
     output.zmp.setZero();
   }
   output.measured_zmp = output.zmp;
+  output.unclamped_zmp = output.zmp;
+  output.cmp = output.zmp;
+  if (last != nullptr && last->has_trunk_tilt) {
+    output.trunk_tilt = last->trunk_tilt;
+    output.has_trunk_tilt = true;
+  } else {
+    output.trunk_tilt.setZero();
+    output.has_trunk_tilt = false;
+  }
 }
 
 }  // namespace walk

@@ -100,6 +100,9 @@ StabilizerStatus ZmpAdmittance::update(const StabilizerInput& input, StabilizerO
   output.measured_zmp = p;
   output.has_foot_wrenches = false;
   output.zmp_clamped = false;
+  output.unclamped_zmp = r.zmp;
+  output.cmp = r.zmp;
+  output.has_trunk_tilt = false;
   output.status = StabilizerStatus::Ok;
   output.failure = StabilizerFailure::None;
   last_ = output;

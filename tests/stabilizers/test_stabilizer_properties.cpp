@@ -32,6 +32,10 @@ const std::map<std::string, std::string>& testConfigs() {
       {"dcm_feedback",
        "type: dcm_feedback\ncom_height: 0.8\ngravity: 9.81\ncontrol_period: 0.001\n"
        "k_p: 3.0\nk_i: 0.5\nintegral_limit: 0.05\n"},
+      {"hip_strategy",
+       "type: hip_strategy\ncom_height: 0.8\ngravity: 9.81\ncontrol_period: 0.001\n"
+       "k_p: 3.0\nk_i: 0.5\nintegral_limit: 0.05\nmass: 30\ntrunk_inertia: [1.5, 2.0]\n"
+       "return_stiffness: 6\nreturn_damping: 5\nmax_tilt: 0.4\n"},
   };
   return configs;
 }

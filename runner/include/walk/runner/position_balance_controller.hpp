@@ -14,11 +14,14 @@
 ///
 /// CoM target by the stabilizer's command:
 ///  - ComPosition (zmp_admittance): x_d of the stabilizer.
-///  - Zmp (dcm_feedback): the LIPM driven by the desired ZMP p_d from the estimated CoM,
-///      a = w^2 (c_xy - p_d),   v_d <- v_d + dt a,   x_d <- x_d + dt v_d,
-///    so that a robot tracking x_d has its ZMP at p_d; and the feet realise p_d by foot
+///  - Zmp (dcm_feedback, hip_strategy): the LIPM driven by the desired CMP (the desired ZMP
+///    p_d, beyond the support polygon when the hip strategy tilts the trunk) from the estimated
+///    CoM,   a = w^2 (c_xy - p_cmp),   v_d <- v_d + dt a,   x_d <- x_d + dt v_d,
+///    so that a robot tracking x_d has its ZMP at p_d, with |x_d - c_xy| <= max_com_offset per
+///    axis (at the limit x_d is pulled back and v_d set to the estimated velocity); and the feet realise p_d by foot
 ///    admittance (foot_admittance.hpp; on by default for this command, off for ComPosition).
-/// The CoM height target is the reference's.
+/// The CoM height target is the reference's. The base target is upright, tilted by the
+/// stabilizer's trunk tilt when it gives one (hip strategy).
 ///
 /// A failed estimate or stabilizer update holds the last joint command and reports Failed
 /// (the run stops with the reason); an IK target out of reach keeps the closest configuration.
@@ -26,7 +29,8 @@
 ///
 /// Published references (log columns ref_*): com_x, com_y (desired CoM), zmp_x, zmp_y (desired
 /// ZMP), zmp_meas_x, zmp_meas_y (filtered measured ZMP), com_est_x, com_est_y, dcm_est_x,
-/// dcm_est_y (estimated CoM and DCM).
+/// dcm_est_y (estimated CoM and DCM), cmp_x, cmp_y (desired CMP), trunk_roll, trunk_pitch
+/// (desired trunk tilt, 0 without the hip strategy).
 
 #include <memory>
 #include <optional>
@@ -39,24 +43,32 @@
 #include "walk/runner/state_observer.hpp"
 #include "walk/sim/controller.hpp"
 #include "walk/stabilizers/dcm_feedback.hpp"
+#include "walk/stabilizers/hip_strategy.hpp"
 #include "walk/stabilizers/zmp_admittance.hpp"
 
 namespace walk::runner {
 
 /// Configuration of the `balance` controller (scenario key controller.config).
 struct PositionBalanceConfig {
-  /// stabilizer.type: zmp_admittance | dcm_feedback.
+  /// stabilizer.type: zmp_admittance | dcm_feedback | hip_strategy.
   std::string stabilizer = "zmp_admittance";
-  /// The stabilizer's gains (stabilizer.k_x, k_p, max_com_offset | k_p, k_i, integral_limit);
-  /// com_height, gravity and control_period are filled at reset() from the robot and the loop.
+  /// The stabilizer's gains (stabilizer.k_x, k_p, max_com_offset | k_p, k_i, integral_limit |
+  /// those of dcm_feedback and return_stiffness, return_damping, max_tilt); com_height,
+  /// gravity, control_period, and for the hip strategy the mass and the trunk inertia (the base
+  /// body's rotational inertia about the whole-body CoM), are filled at reset() from the robot
+  /// model and the loop.
   ZmpAdmittanceConfig zmp_admittance;
   DcmFeedbackConfig dcm_feedback;
+  HipStrategyConfig hip_strategy;
   /// Key `observer`.
   StateObserverConfig observer;
   /// Key `foot_admittance` (its gains, and `enabled`: unset means on for a ZMP-command
   /// stabilizer, off for a CoM-command one).
   FootAdmittanceConfig foot_admittance;
   std::optional<bool> foot_admittance_enabled;
+  /// Zmp command: largest distance of the LIPM CoM target from the estimated CoM per axis [m]
+  /// (key max_com_offset); beyond it the target is pulled back, with the estimated velocity.
+  double max_com_offset = 0.02;
   /// Joint servo gains (key servo: {kp, kd}) [N m/rad, N m s/rad].
   double servo_kp = 3000.0;
   double servo_kd = 300.0;
@@ -96,6 +108,7 @@ class PositionBalanceController final : public sim::Controller {
   std::array<Eigen::Vector2d, kStabilizerMaxFeet> sole_size_{};
   std::vector<Eigen::Isometry3d> sole_targets_, feet_;
   Eigen::Isometry3d base_target_ = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d base_upright_ = Eigen::Matrix3d::Identity();
   Eigen::Vector2d com_target_ = Eigen::Vector2d::Zero(), com_target_velocity_ = Eigen::Vector2d::Zero();
   Eigen::VectorXd q_;
   sim::JointCommand command_;

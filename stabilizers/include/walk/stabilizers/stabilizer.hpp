@@ -109,6 +109,16 @@ struct StabilizerOutput {
   bool has_foot_wrenches = false;
   /// True if the desired ZMP was moved onto the support polygon's boundary (saturated).
   bool zmp_clamped = false;
+  /// The law's ZMP before clamping to the support polygon (2) [m] (= zmp if never clamped).
+  Eigen::Vector2d unclamped_zmp = Eigen::Vector2d::Zero();
+  /// Desired centroidal moment pivot (2) [m]: where the ground force's line of action must pass
+  /// for the desired CoM acceleration, CoM x-y - (desired CoM acceleration x-y) / w^2. Equals
+  /// zmp unless the stabilizer also commands centroidal angular momentum (hip strategy).
+  Eigen::Vector2d cmp = Eigen::Vector2d::Zero();
+  /// Desired trunk (base) tilt, roll about world x and pitch about world y [rad], on top of
+  /// the reference's upright posture; only meaningful when has_trunk_tilt.
+  Eigen::Vector2d trunk_tilt = Eigen::Vector2d::Zero();
+  bool has_trunk_tilt = false;
 };
 
 /// The contract every stabilizer implements.
