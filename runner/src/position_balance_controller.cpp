@@ -10,28 +10,7 @@ namespace walk::runner {
 
 void load(const ConfigNode& node, PositionBalanceConfig& config) {
   if (node.isNull()) return;
-  if (const auto s = node.optionalChild("stabilizer")) {
-    config.stabilizer = s->choice("type", {"zmp_admittance", "dcm_feedback", "hip_strategy"});
-    const auto dcm_gains = [&](DcmFeedbackConfig& c) {
-      s->optional("k_p", c.k_p, NumberCheck::between(1e-6, 1e3));
-      s->optional("k_i", c.k_i, NumberCheck::between(0.0, 1e3));
-      s->optional("integral_limit", c.integral_limit, NumberCheck::between(0.0, 10.0));
-    };
-    if (config.stabilizer == "zmp_admittance") {
-      s->optional("k_x", config.zmp_admittance.k_x);
-      s->optional("k_p", config.zmp_admittance.k_p);
-      s->optional("max_com_offset", config.zmp_admittance.max_com_offset,
-                  NumberCheck::between(1e-6, 1.0));
-    } else if (config.stabilizer == "dcm_feedback") {
-      dcm_gains(config.dcm_feedback);
-    } else {
-      HipStrategyConfig& h = config.hip_strategy;
-      dcm_gains(h.dcm);
-      s->optional("return_stiffness", h.return_stiffness, NumberCheck::between(0.0, 1e4));
-      s->optional("return_damping", h.return_damping, NumberCheck::between(0.0, 1e4));
-      s->optional("max_tilt", h.max_tilt, NumberCheck::between(1e-3, 1.4));
-    }
-  }
+  node.optional("stabilizer", config.stabilizer);
   node.optional("observer", config.observer);
   if (const auto f = node.optionalChild("foot_admittance")) {
     bool enabled = true;
@@ -47,25 +26,6 @@ void load(const ConfigNode& node, PositionBalanceConfig& config) {
     s->optional("kd", config.servo_kd, NumberCheck::between(0.0, 1e6));
   }
 }
-
-namespace {
-
-// Rotational inertia of the base body (the trunk) about the whole-body CoM, about world x and y
-// [kg m^2]: its own inertia plus m d^2 (parallel axes).
-Eigen::Vector2d trunkInertia(const RobotModel& model, const Eigen::VectorXd& q,
-                             const Eigen::Isometry3d& base) {
-  RobotData data(model);
-  forwardKinematics(model, data, base, q);
-  const Eigen::Vector3d c = centerOfMass(model, data);
-  const Body& trunk = model.bodies().front();
-  const Eigen::Matrix3d R = data.body_pose.front().linear();
-  const Eigen::Matrix3d inertia = R * trunk.inertia * R.transpose();
-  const Eigen::Vector3d d = data.body_com.front() - c;
-  return Eigen::Vector2d(inertia(0, 0) + trunk.mass * (d.y() * d.y() + d.z() * d.z()),
-                         inertia(1, 1) + trunk.mass * (d.x() * d.x() + d.z() * d.z()));
-}
-
-}  // namespace
 
 PositionBalanceController::PositionBalanceController(const PositionBalanceConfig& config)
     : config_(config) {}
@@ -110,31 +70,9 @@ void PositionBalanceController::reset(const sim::ControllerContext& context,
     throw Error("controller balance: no foot is in contact at the start");
   }
   const double com_height = s.com.z() - s.ground_height;
-  try {
-    if (config_.stabilizer == "zmp_admittance") {
-      ZmpAdmittanceConfig c = config_.zmp_admittance;
-      c.com_height = com_height;
-      c.gravity = config_.observer.gravity;
-      c.control_period = dt_;
-      stabilizer_ = std::make_unique<ZmpAdmittance>(c);
-    } else if (config_.stabilizer == "dcm_feedback") {
-      DcmFeedbackConfig c = config_.dcm_feedback;
-      c.com_height = com_height;
-      c.gravity = config_.observer.gravity;
-      c.control_period = dt_;
-      stabilizer_ = std::make_unique<DcmFeedback>(c);
-    } else {
-      HipStrategyConfig c = config_.hip_strategy;
-      c.dcm.com_height = com_height;
-      c.dcm.gravity = config_.observer.gravity;
-      c.dcm.control_period = dt_;
-      c.mass = model_->totalMass();
-      c.trunk_inertia = trunkInertia(*model_, sensors.q, s.base);
-      stabilizer_ = std::make_unique<HipStrategy>(c);
-    }
-  } catch (const Error& e) {
-    throw Error(std::string("controller.config.stabilizer: ") + e.what());
-  }
+  stabilizer_ = makePositionStabilizer(config_.stabilizer, *model_, sensors.q, s.base, com_height,
+                                       config_.observer.gravity, dt_,
+                                       "controller.config.stabilizer");
   const bool zmp_command = stabilizer_->command() == StabilizerCommand::Zmp;
   if (config_.foot_admittance_enabled.value_or(zmp_command)) {
     feet_admittance_.emplace(config_.foot_admittance);
@@ -174,8 +112,8 @@ void PositionBalanceController::reset(const sim::ControllerContext& context,
   base_target_ = s.base;
   base_upright_ = Eigen::AngleAxisd(base_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   base_target_.linear() = base_upright_;
-  com_target_ = s.com.head<2>();
-  com_target_velocity_.setZero();
+  com_target_ = LipmComTarget(config_.max_com_offset);
+  com_target_.reset(s.com.head<2>(), Eigen::Vector2d::Zero());
   q_ = sensors.q;
   stabilizer_->reset();
   if (feet_admittance_) feet_admittance_->reset();
@@ -213,19 +151,8 @@ sim::ControlStatus PositionBalanceController::update(const sim::SensorData& sens
   const ObservedState& s = observer_->state();
   Eigen::Vector3d com = output_.com_position;
   if (stabilizer_->command() == StabilizerCommand::Zmp) {
-    const Eigen::Vector2d a = s.omega * s.omega * (s.com.head<2>() - output_.cmp);
-    com_target_velocity_ += dt_ * a;
-    com_target_ += dt_ * com_target_velocity_;
-    // The model's CoM stays within max_com_offset of the estimate: when the real ZMP cannot
-    // follow (a foot tipping over its edge), the integration would otherwise run away.
-    const Eigen::Vector2d offset = com_target_ - s.com.head<2>();
-    const double limit = config_.max_com_offset;
-    const Eigen::Vector2d limited = offset.cwiseMax(-limit).cwiseMin(limit);
-    if (limited != offset) {
-      com_target_ = s.com.head<2>() + limited;
-      com_target_velocity_ = s.com_velocity.head<2>();
-    }
-    com.head<2>() = com_target_;
+    com.head<2>() = com_target_.update(s.com.head<2>(), s.com_velocity.head<2>(), output_.cmp,
+                                       s.omega, Eigen::Vector2d::Zero(), dt_);
     com.z() = input_.reference.com_position.z();
   }
   if (feet_admittance_) {

@@ -3,8 +3,8 @@
 /// `balance`: the closed balance loop of a position-controlled legged robot in walk-sim.
 ///
 ///   sensors -> StateObserver (estimator, CoM, DCM, foot wrenches, support polygon)
-///           -> stabilizer (zmp_admittance | dcm_feedback) on a constant stance reference
-///           -> CoM target -> whole-body IK (feet at their stance poses, base upright)
+///           -> stabilizer (zmp_admittance | dcm_feedback | hip_strategy) on a constant stance
+///              reference -> CoM target -> whole-body IK (feet at their stance poses, base upright)
 ///           -> joint position servos (kp, kd at every simulation step).
 ///
 /// Reference: the stance at the first sample: the CoM over the centre of the support polygon
@@ -14,11 +14,9 @@
 ///
 /// CoM target by the stabilizer's command:
 ///  - ComPosition (zmp_admittance): x_d of the stabilizer.
-///  - Zmp (dcm_feedback, hip_strategy): the LIPM driven by the desired CMP (the desired ZMP
-///    p_d, beyond the support polygon when the hip strategy tilts the trunk) from the estimated
-///    CoM,   a = w^2 (c_xy - p_cmp),   v_d <- v_d + dt a,   x_d <- x_d + dt v_d,
-///    so that a robot tracking x_d has its ZMP at p_d, with |x_d - c_xy| <= max_com_offset per
-///    axis (at the limit x_d is pulled back and v_d set to the estimated velocity); and the feet realise p_d by foot
+///  - Zmp (dcm_feedback, hip_strategy): the LipmComTarget (position_stabilizer.hpp) driven by
+///    the desired CMP (the desired ZMP, beyond the support polygon when the hip strategy tilts
+///    the trunk), within max_com_offset of the estimated CoM; and the feet realise p_d by foot
 ///    admittance (foot_admittance.hpp; on by default for this command, off for ComPosition).
 /// The CoM height target is the reference's. The base target is upright, tilted by the
 /// stabilizer's trunk tilt when it gives one (hip strategy).
@@ -42,24 +40,14 @@
 #include "walk/runner/foot_admittance.hpp"
 #include "walk/runner/state_observer.hpp"
 #include "walk/sim/controller.hpp"
-#include "walk/stabilizers/dcm_feedback.hpp"
-#include "walk/stabilizers/hip_strategy.hpp"
-#include "walk/stabilizers/zmp_admittance.hpp"
+#include "walk/runner/position_stabilizer.hpp"
 
 namespace walk::runner {
 
 /// Configuration of the `balance` controller (scenario key controller.config).
 struct PositionBalanceConfig {
-  /// stabilizer.type: zmp_admittance | dcm_feedback | hip_strategy.
-  std::string stabilizer = "zmp_admittance";
-  /// The stabilizer's gains (stabilizer.k_x, k_p, max_com_offset | k_p, k_i, integral_limit |
-  /// those of dcm_feedback and return_stiffness, return_damping, max_tilt); com_height,
-  /// gravity, control_period, and for the hip strategy the mass and the trunk inertia (the base
-  /// body's rotational inertia about the whole-body CoM), are filled at reset() from the robot
-  /// model and the loop.
-  ZmpAdmittanceConfig zmp_admittance;
-  DcmFeedbackConfig dcm_feedback;
-  HipStrategyConfig hip_strategy;
+  /// Key `stabilizer` (position_stabilizer.hpp).
+  PositionStabilizerConfig stabilizer;
   /// Key `observer`.
   StateObserverConfig observer;
   /// Key `foot_admittance` (its gains, and `enabled`: unset means on for a ZMP-command
@@ -109,7 +97,7 @@ class PositionBalanceController final : public sim::Controller {
   std::vector<Eigen::Isometry3d> sole_targets_, feet_;
   Eigen::Isometry3d base_target_ = Eigen::Isometry3d::Identity();
   Eigen::Matrix3d base_upright_ = Eigen::Matrix3d::Identity();
-  Eigen::Vector2d com_target_ = Eigen::Vector2d::Zero(), com_target_velocity_ = Eigen::Vector2d::Zero();
+  LipmComTarget com_target_;
   Eigen::VectorXd q_;
   sim::JointCommand command_;
   Eigen::VectorXd references_;
