@@ -4,6 +4,8 @@
 /// (controller.type), beside walk::sim's built-ins `passive` and `hold`:
 ///   balance   position-controlled balance: state observer + zmp_admittance | dcm_feedback
 ///             + whole-body IK (position_balance_controller.hpp)
+///   walking   position-controlled biped walking a footstep plan: pattern generator + the same
+///             loop with swing feet and touch-down handling (walking_controller.hpp)
 
 #include "walk/sim/controller.hpp"
 

@@ -1,0 +1,143 @@
+#pragma once
+/// \file
+/// `walking`: a position-controlled biped walking a footstep plan in walk-sim.
+///
+///   footstep plan -> PatternGenerator (preview | dcm): CoM, ZMP, DCM, feet, support phases
+///   sensors -> StateObserver -> stabilizer (zmp_admittance | dcm_feedback | hip_strategy) on
+///   the pattern's reference -> CoM target -> whole-body IK with the pattern's feet (swing
+///   trajectories; foot admittance on the stance feet) -> joint position servos.
+///
+/// At reset the plan (controller.config.plan: a plan file, default the built-in 10 steps of
+/// 0.2 m; optionally only its first `steps` steps) is moved onto the robot: its initial feet's
+/// midpoint and heading to those of the robot's soles (walk::transformed), its CoM height to the
+/// robot's measured CoM height above the soles; the generator is built and the pattern computed
+/// once (allocations happen here). Pattern time starts at the first sample.
+///
+/// Per tick at pattern time t (linear interpolation between the pattern's samples of period T,
+/// the last sample held after the end):
+///  - reference: CoM position and velocity, the ZMP of the pattern's CoM motion, its DCM;
+///  - sole targets: the pattern's foot pose (x, y, z above the initial sole height, yaw), level;
+///  - touch-down: a planned swing foot that already carries more than touchdown_force in the
+///    second half of its swing (early contact) is not lowered further; a foot planned in
+///    contact that carries less (late contact) keeps descending at touchdown_speed, at most
+///    touchdown_depth below the pattern, until it does;
+///  - base target: upright, the mean heading of the two sole targets;
+///  - joint velocity references: the rate of the IK solution, (q_k - q_k-1) / dt;
+///  - feed-forward torques tau = g_q - sum J_q^T w of the measured (filtered) wrenches of the
+///    feet in contact at the estimated configuration (contact_torques.hpp), so that the stiff
+///    servos do not sag under the load (off with feedforward: false).
+/// Everything else (stabilizer, LIPM CoM target for a ZMP command, foot admittance, IK, the
+/// failure rules) is as in `balance` (position_balance_controller.hpp).
+///
+/// Published references (log columns ref_*): com_x, com_y, com_z (desired CoM), zmp_x, zmp_y
+/// (desired ZMP), zmp_ref_x, zmp_ref_y (pattern ZMP), zmp_meas_x, zmp_meas_y (measured),
+/// dcm_ref_x, dcm_ref_y, dcm_est_x, dcm_est_y, r_foot_x, r_foot_y, r_foot_z, l_foot_x,
+/// l_foot_y, l_foot_z (sole targets), support (0 double, 1 right, 2 left: planned).
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "walk/core/robot/robot_model.hpp"
+#include "walk/core/robot/whole_body_ik.hpp"
+#include "walk/planners/footstep_plan.hpp"
+#include "walk/planners/pattern_generator.hpp"
+#include "walk/planners/step_schedule.hpp"
+#include "walk/runner/contact_torques.hpp"
+#include "walk/runner/foot_admittance.hpp"
+#include "walk/runner/position_stabilizer.hpp"
+#include "walk/runner/state_observer.hpp"
+#include "walk/sim/controller.hpp"
+
+namespace walk::runner {
+
+/// Configuration of the `walking` controller (scenario key controller.config).
+struct WalkingConfig {
+  /// Footstep plan file (key plan): absolute, or relative to the scenario's folder, then to
+  /// walk's data (walk::dataPath). Empty: the built-in default plan.
+  std::string plan;
+  /// Where relative plan paths are looked for first (the scenario's folder; set by loading).
+  std::string plan_folder;
+  /// Only the first `steps` steps of the plan (key steps, >= 1); 0: all.
+  int steps = 0;
+  /// Pattern generator (key generator: preview | dcm).
+  std::string generator = "preview";
+  /// Key `stabilizer` (position_stabilizer.hpp), default dcm_feedback.
+  PositionStabilizerConfig stabilizer = [] {
+    PositionStabilizerConfig s;
+    s.type = "dcm_feedback";
+    return s;
+  }();
+  StateObserverConfig observer;
+  FootAdmittanceConfig foot_admittance;
+  std::optional<bool> foot_admittance_enabled;
+  double max_com_offset = 0.02;
+  double servo_kp = 3000.0, servo_kd = 300.0;
+  /// Gravity feed-forward from the measured foot wrenches (key feedforward, contact_torques.hpp).
+  bool feedforward = true;
+  /// Touch-down detection (key touchdown: {force, speed, depth}).
+  double touchdown_force = 40.0;  ///< [N] (> 0)
+  double touchdown_speed = 0.1;   ///< [m/s] (> 0)
+  double touchdown_depth = 0.03;  ///< [m] (>= 0)
+};
+
+/// Strict loading of controller.config (every key optional).
+void load(const ConfigNode& node, WalkingConfig& config);
+
+class WalkingController final : public sim::Controller {
+ public:
+  explicit WalkingController(const WalkingConfig& config = {});
+  ~WalkingController() override;
+  std::string name() const override { return "walking"; }
+  void reset(const sim::ControllerContext& context, const sim::SensorData& sensors) override;
+  sim::ControlStatus update(const sim::SensorData& sensors, sim::JointCommand& command) override;
+  std::vector<std::string> referenceNames() const override;
+  const Eigen::VectorXd& references() const override { return references_; }
+  std::string failureMessage() const override { return failure_; }
+
+  /// The plan as walked (moved onto the robot), and its pattern.
+  const FootstepPlan& plan() const { return plan_; }
+  const PatternGenerator& generator() const { return *generator_; }
+  const StateObserver& observer() const { return *observer_; }
+
+ private:
+  sim::ControlStatus fail(const char* why);
+  // Pattern sample interpolation at time t: fills input_.reference, sole_targets_, support_.
+  void sampleReference(double t);
+
+  WalkingConfig config_;
+  FootstepPlan plan_;
+  std::unique_ptr<RobotModel> model_;
+  std::unique_ptr<PatternGenerator> generator_;
+  std::unique_ptr<StepSchedule> schedule_;
+  std::unique_ptr<StateObserver> observer_;
+  std::unique_ptr<Stabilizer> stabilizer_;
+  std::unique_ptr<WholeBodyIk> ik_;
+  std::unique_ptr<FootAdmittance> feet_admittance_;
+  std::unique_ptr<ContactTorques> contact_torques_;
+  std::unique_ptr<RobotData> ff_data_;
+  std::array<int, 2> sole_frames_{};
+  std::array<ContactWrench, 2> ff_wrenches_{};
+  LipmComTarget com_target_;
+  double dt_ = 1e-3, t0_ = 0.0, ground_ = 0.0;
+  StabilizerInput input_;
+  StabilizerOutput output_;
+  std::array<Eigen::Vector2d, kStabilizerMaxFeet> sole_size_{};
+  std::vector<Eigen::Isometry3d> sole_targets_, feet_;
+  std::array<double, 2> swing_fraction_{};  ///< progress of each foot's swing (0..1), -1 stance
+  std::array<double, 2> hold_height_{};     ///< z (above ground) where an early contact stopped
+  std::array<bool, 2> holding_{};
+  std::array<double, 2> extra_depth_{};     ///< late contact: extra descent below the pattern
+  int support_ = 0;
+  int phase_hint_ = 0;
+  Eigen::Isometry3d base_target_ = Eigen::Isometry3d::Identity();
+  Eigen::VectorXd q_;
+  sim::JointCommand command_;
+  Eigen::VectorXd references_;
+  std::string failure_;
+  bool failed_ = false;
+};
+
+}  // namespace walk::runner

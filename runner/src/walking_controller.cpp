@@ -1,0 +1,281 @@
+#include "walk/runner/walking_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "walk/core/config/config_node.hpp"
+#include "walk/core/data_path.hpp"
+#include "walk/core/error.hpp"
+#include "walk/core/robot/kinematics.hpp"
+
+namespace walk::runner {
+
+void load(const ConfigNode& node, WalkingConfig& config) {
+  if (node.isNull()) return;
+  node.optional("plan", config.plan);
+  if (!config.plan.empty()) {
+    config.plan_folder = std::filesystem::path(node.source()).parent_path().string();
+  }
+  node.optional("steps", config.steps, NumberCheck::between(0, 10000));
+  if (node.has("generator")) config.generator = node.choice("generator", patternGeneratorNames());
+  node.optional("stabilizer", config.stabilizer);
+  node.optional("observer", config.observer);
+  if (const auto f = node.optionalChild("foot_admittance")) {
+    if (f->has("enabled")) {
+      bool enabled = true;
+      f->required("enabled", enabled);
+      config.foot_admittance_enabled = enabled;
+    }
+    load(*f, config.foot_admittance);
+  }
+  node.optional("feedforward", config.feedforward);
+  node.optional("max_com_offset", config.max_com_offset, NumberCheck::between(1e-6, 1.0));
+  if (const auto s = node.optionalChild("servo")) {
+    s->optional("kp", config.servo_kp, NumberCheck::between(0.0, 1e7));
+    s->optional("kd", config.servo_kd, NumberCheck::between(0.0, 1e6));
+  }
+  if (const auto t = node.optionalChild("touchdown")) {
+    t->optional("force", config.touchdown_force, NumberCheck::between(1e-3, 1e5));
+    t->optional("speed", config.touchdown_speed, NumberCheck::between(1e-4, 10.0));
+    t->optional("depth", config.touchdown_depth, NumberCheck::between(0.0, 0.2));
+  }
+}
+
+namespace {
+
+std::string resolvePlan(const WalkingConfig& c) {
+  namespace fs = std::filesystem;
+  const fs::path p(c.plan);
+  if (p.is_absolute()) return c.plan;
+  if (!c.plan_folder.empty() && fs::exists(fs::path(c.plan_folder) / p)) {
+    return (fs::path(c.plan_folder) / p).string();
+  }
+  return dataPath(c.plan);  // throws listing the places looked at
+}
+
+double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+
+}  // namespace
+
+WalkingController::WalkingController(const WalkingConfig& config) : config_(config) {}
+WalkingController::~WalkingController() = default;
+
+std::vector<std::string> WalkingController::referenceNames() const {
+  return {"com_x",     "com_y",     "com_z",     "zmp_x",     "zmp_y",     "zmp_ref_x",
+          "zmp_ref_y", "zmp_meas_x", "zmp_meas_y", "dcm_ref_x", "dcm_ref_y", "dcm_est_x",
+          "dcm_est_y", "r_foot_x",  "r_foot_y",  "r_foot_z",  "l_foot_x",  "l_foot_y",
+          "l_foot_z",  "support"};
+}
+
+void WalkingController::reset(const sim::ControllerContext& context,
+                              const sim::SensorData& sensors) {
+  if (context.robot.base != BaseType::Floating || context.robot.feet.size() != 2) {
+    throw Error("controller walking: needs a floating-base biped with two foot sensors "
+                "(robot.feet: [right sole, left sole])");
+  }
+  model_ = std::make_unique<RobotModel>(RobotModel::fromUrdfFile(context.urdf));
+  if (model_->legs().size() != 2 || model_->legs()[0].foot_frame != context.robot.feet[0] ||
+      model_->legs()[1].foot_frame != context.robot.feet[1]) {
+    throw Error("controller walking: robot.feet must name the right then the left sole, the "
+                "model's legs");
+  }
+  dt_ = context.control_period;
+  observer_ = std::make_unique<StateObserver>(*model_, context.robot.feet, config_.observer);
+  if (observer_->reset(sensors) != EstimatorStatus::Ok) {
+    throw Error("controller walking: the first sensor sample is unusable (non-finite)");
+  }
+  const ObservedState& s = observer_->state();
+  ground_ = 0.5 * (s.soles[0].translation().z() + s.soles[1].translation().z());
+  const double com_height = s.com.z() - ground_;
+
+  // The plan, moved onto the robot's feet, at the robot's CoM height.
+  FootstepPlan plan = config_.plan.empty() ? defaultFootstepPlan()
+                                           : loadFootstepPlan(resolvePlan(config_));
+  if (config_.steps > 0 && static_cast<std::size_t>(config_.steps) < plan.steps.size()) {
+    plan.steps.resize(static_cast<std::size_t>(config_.steps));
+  }
+  plan.com_height = com_height;
+  const Eigen::Vector2d plan_mid = 0.5 * (plan.initial_right.position + plan.initial_left.position);
+  const double plan_yaw = 0.5 * (plan.initial_right.yaw + plan.initial_left.yaw);
+  const Eigen::Vector2d robot_mid =
+      0.5 * (s.soles[0].translation().head<2>() + s.soles[1].translation().head<2>());
+  const double robot_yaw = 0.5 * (yawOf(s.soles[0].linear()) + yawOf(s.soles[1].linear()));
+  const double angle = robot_yaw - plan_yaw;
+  const Eigen::Vector2d offset = robot_mid - Eigen::Rotation2Dd(angle) * plan_mid;
+  plan_ = transformed(plan, offset, angle);
+  try {
+    generator_ = makePatternGenerator(config_.generator, plan_);
+    schedule_ = std::make_unique<StepSchedule>(plan_);
+  } catch (const Error& e) {
+    throw Error(std::string("controller.config.plan: ") + e.what());
+  }
+  generator_->generate();
+
+  stabilizer_ = makePositionStabilizer(config_.stabilizer, *model_, sensors.q, s.base, com_height,
+                                       config_.observer.gravity, dt_,
+                                       "controller.config.stabilizer");
+  const bool zmp_command = stabilizer_->command() == StabilizerCommand::Zmp;
+  feet_admittance_.reset();
+  if (config_.foot_admittance_enabled.value_or(zmp_command)) {
+    feet_admittance_ = std::make_unique<FootAdmittance>(config_.foot_admittance);
+  }
+  IkSettings ik;
+  ik.restarts = 0;
+  ik.max_iterations = 20;
+  ik.position_tolerance = 1e-9;
+  ik.orientation_tolerance = 1e-9;
+  ik_ = std::make_unique<WholeBodyIk>(*model_, ik);
+  for (int i = 0; i < 2; ++i) {
+    sole_size_[static_cast<std::size_t>(i)] =
+        Eigen::Vector2d(model_->legs()[static_cast<std::size_t>(i)].sole_length,
+                        model_->legs()[static_cast<std::size_t>(i)].sole_width);
+  }
+  contact_torques_ = std::make_unique<ContactTorques>(*model_);
+  ff_data_ = std::make_unique<RobotData>(*model_);
+  for (int i = 0; i < 2; ++i) sole_frames_[static_cast<std::size_t>(i)] = model_->legs()[static_cast<std::size_t>(i)].foot;
+  sole_targets_.assign(2, Eigen::Isometry3d::Identity());
+  feet_.assign(2, Eigen::Isometry3d::Identity());
+  swing_fraction_.fill(-1.0);
+  hold_height_.fill(0.0);
+  holding_.fill(false);
+  extra_depth_.fill(0.0);
+  phase_hint_ = 0;
+  t0_ = sensors.time;
+  base_target_ = s.base;
+  com_target_ = LipmComTarget(config_.max_com_offset);
+  com_target_.reset(s.com.head<2>(), Eigen::Vector2d::Zero());
+  q_ = sensors.q;
+  command_ = sim::JointCommand::zero(sensors.q);
+  command_.kp.setConstant(config_.servo_kp);
+  command_.kd.setConstant(config_.servo_kd);
+  references_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(referenceNames().size()));
+  failed_ = false;
+  failure_.clear();
+  sampleReference(0.0);
+}
+
+void WalkingController::sampleReference(double t) {
+  const WalkingPattern& p = generator_->pattern();
+  const double T = plan_.sample_period;
+  const Eigen::Index n = p.size();
+  const double u = std::clamp(t / T, 0.0, static_cast<double>(n - 1));
+  const Eigen::Index k = std::min<Eigen::Index>(static_cast<Eigen::Index>(u), n - 2);
+  const double a = n > 1 ? u - static_cast<double>(k) : 0.0;
+  const Eigen::Index k1 = n > 1 ? k + 1 : k;
+  StabilizerReference& r = input_.reference;
+  r.com_position = (1 - a) * p.com_position.col(k) + a * p.com_position.col(k1);
+  r.com_velocity = (1 - a) * p.com_velocity.col(k) + a * p.com_velocity.col(k1);
+  r.zmp = (1 - a) * p.zmp.col(k) + a * p.zmp.col(k1);
+  r.dcm = (1 - a) * generator_->dcm().col(k) + a * generator_->dcm().col(k1);
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector4d f = (1 - a) * p.foot_pose[i].col(k) + a * p.foot_pose[i].col(k1);
+    Eigen::Isometry3d& target = sole_targets_[static_cast<std::size_t>(i)];
+    target.setIdentity();
+    target.linear() = Eigen::AngleAxisd(f(3), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    target.translation() = Eigen::Vector3d(f(0), f(1), ground_ + f(2));
+  }
+  const double tc = std::min(t, schedule_->duration());
+  phase_hint_ = schedule_->phaseAt(tc, phase_hint_);
+  const SchedulePhase& phase = schedule_->phases()[static_cast<std::size_t>(phase_hint_)];
+  support_ = static_cast<int>(phase.support);
+  for (int i = 0; i < 2; ++i) {
+    swing_fraction_[static_cast<std::size_t>(i)] =
+        phase.swing == i ? std::clamp((tc - phase.start) / phase.duration, 0.0, 1.0) : -1.0;
+  }
+}
+
+sim::ControlStatus WalkingController::fail(const char* why) {
+  if (!failed_) {
+    failed_ = true;
+    failure_ = std::string("controller walking: ") + why;
+  }
+  return sim::ControlStatus::Failed;
+}
+
+sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
+                                             sim::JointCommand& command) {
+  command = command_;
+  if (failed_) return sim::ControlStatus::Failed;
+  if (observer_->update(sensors, dt_) != EstimatorStatus::Ok) {
+    return fail("state estimation failed (non-finite or missing sensor data)");
+  }
+  const ObservedState& s = observer_->state();
+  if (s.contacts == 0) return sim::ControlStatus::Ok;  // nothing to stand on: hold
+  sampleReference(sensors.time - t0_);
+  observer_->fill(input_);
+  if (stabilizer_->update(input_, output_) != StabilizerStatus::Ok) {
+    return fail(describe(output_.failure));
+  }
+  Eigen::Vector3d com = output_.com_position;
+  if (stabilizer_->command() == StabilizerCommand::Zmp) {
+    com.head<2>() = com_target_.update(s.com.head<2>(), s.com_velocity.head<2>(), output_.cmp,
+                                       s.omega, Eigen::Vector2d::Zero(), dt_);
+    com.z() = input_.reference.com_position.z();
+  }
+  if (feet_admittance_) {
+    feet_admittance_->update(output_.zmp, s.feet, s.soles, sole_size_, 2, dt_);
+  }
+  for (int i = 0; i < 2; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const bool loaded = s.feet[k].wrench.force.z() > config_.touchdown_force;
+    Eigen::Isometry3d target = sole_targets_[k];
+    const double height = target.translation().z() - ground_;
+    if (swing_fraction_[k] >= 0.0) {
+      // Early contact in the second half of the swing: do not push the foot into the floor.
+      if (swing_fraction_[k] > 0.5 && loaded && !holding_[k]) {
+        holding_[k] = true;
+        hold_height_[k] = height;
+      }
+      if (holding_[k]) target.translation().z() = ground_ + std::max(height, hold_height_[k]);
+      extra_depth_[k] = 0.0;
+    } else {
+      holding_[k] = false;
+      // Late contact: planned on the ground but not loaded yet; keep descending.
+      if (!loaded && support_ == static_cast<int>(SupportPhase::Double)) {
+        extra_depth_[k] = std::min(config_.touchdown_depth,
+                                   extra_depth_[k] + dt_ * config_.touchdown_speed);
+      } else if (loaded) {
+        extra_depth_[k] = std::max(0.0, extra_depth_[k] - dt_ * config_.touchdown_speed);
+      }
+      target.translation().z() -= extra_depth_[k];
+    }
+    feet_[k] = feet_admittance_ && s.feet[k].in_contact && swing_fraction_[k] < 0.0
+                   ? feet_admittance_->apply(i, target)
+                   : target;
+  }
+  const double yaw = 0.5 * (yawOf(feet_[0].linear()) + yawOf(feet_[1].linear()));
+  base_target_.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  if (output_.has_trunk_tilt) {
+    base_target_.linear() = (Eigen::AngleAxisd(output_.trunk_tilt.x(), Eigen::Vector3d::UnitX()) *
+                             Eigen::AngleAxisd(output_.trunk_tilt.y(), Eigen::Vector3d::UnitY()))
+                                .toRotationMatrix() *
+                            base_target_.linear();
+  }
+  const IkResult ik = ik_->solveCom(com, base_target_, feet_, q_, 1e-7, 8);
+  if (ik.status == IkStatus::InvalidInput || !q_.allFinite()) {
+    return fail("whole-body IK got a non-finite target");
+  }
+  // Velocity reference: the IK solution's rate, so that the servo damping does not lag the
+  // swing foot behind its trajectory (kd / kp = 0.1 s with the default gains).
+  command_.qd = (q_ - command_.q) / dt_;
+  command_.q = q_;
+  if (config_.feedforward) {
+    forwardKinematics(*model_, *ff_data_, s.base, sensors.q);
+    for (std::size_t k = 0; k < 2; ++k) {
+      ff_wrenches_[k] = s.feet[k].in_contact ? s.feet[k].wrench : ContactWrench{};
+    }
+    contact_torques_->compute(*ff_data_, sole_frames_, ff_wrenches_, command_.tau);
+    if (!command_.tau.allFinite()) command_.tau.setZero();
+  }
+  command = command_;
+  const StabilizerReference& r = input_.reference;
+  references_ << com.x(), com.y(), com.z(), output_.zmp.x(), output_.zmp.y(), r.zmp.x(),
+      r.zmp.y(), s.zmp.x(), s.zmp.y(), r.dcm.x(), r.dcm.y(), s.dcm.x(), s.dcm.y(),
+      feet_[0].translation().x(), feet_[0].translation().y(), feet_[0].translation().z(),
+      feet_[1].translation().x(), feet_[1].translation().y(), feet_[1].translation().z(),
+      static_cast<double>(support_);
+  return sim::ControlStatus::Ok;
+}
+
+}  // namespace walk::runner
