@@ -2,6 +2,7 @@
 
 #include "walk/core/config/config_node.hpp"
 #include "walk/runner/position_balance_controller.hpp"
+#include "walk/runner/torque_balance_controller.hpp"
 
 namespace walk::runner {
 
@@ -10,6 +11,11 @@ void addControllers(sim::ControllerRegistry& registry) {
     PositionBalanceConfig c;
     if (!config.isNull()) load(config, c);
     return std::make_unique<PositionBalanceController>(c);
+  });
+  registry.add("torque_balance", [](const ConfigNode& config) -> std::unique_ptr<sim::Controller> {
+    TorqueBalanceConfig c;
+    if (!config.isNull()) load(config, c);
+    return std::make_unique<TorqueBalanceController>(c);
   });
 }
 

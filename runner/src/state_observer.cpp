@@ -177,7 +177,12 @@ void StateObserver::fill(StabilizerInput& input) const {
   input.estimate.com_position = state_.com;
   input.estimate.com_velocity = state_.com_velocity;
   input.estimate.base_orientation = Eigen::Quaterniond(state_.base.linear());
+  input.estimate.base_angular_velocity = state_.base_angular_velocity;
   input.feet = state_.feet;
+  for (int i = 0; i < state_.foot_count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    input.feet[k].sole = state_.soles[k];
+  }
   input.foot_count = state_.foot_count;
   input.ground_height = state_.ground_height;
   input.support_polygon = &polygon_;

@@ -14,6 +14,7 @@ const char* describe(StabilizerFailure failure) {
     case StabilizerFailure::NoContact: return "no foot in contact (no measured ZMP)";
     case StabilizerFailure::MissingSupportPolygon: return "missing or empty support polygon";
     case StabilizerFailure::BadFootCount: return "foot count out of range";
+    case StabilizerFailure::ForceDistributionFailed: return "contact-force distribution failed";
   }
   return "unknown";
 }
@@ -21,12 +22,13 @@ const char* describe(StabilizerFailure failure) {
 StabilizerFailure checkStabilizerInput(const StabilizerInput& input) {
   const StabilizerReference& r = input.reference;
   if (!r.com_position.allFinite() || !r.com_velocity.allFinite() || !r.zmp.allFinite() ||
-      !r.dcm.allFinite()) {
+      !r.dcm.allFinite() || !r.base_orientation.coeffs().allFinite() ||
+      !r.base_angular_velocity.allFinite()) {
     return StabilizerFailure::NonFiniteReference;
   }
   const StabilizerEstimate& e = input.estimate;
   if (!e.com_position.allFinite() || !e.com_velocity.allFinite() ||
-      !e.base_orientation.coeffs().allFinite()) {
+      !e.base_orientation.coeffs().allFinite() || !e.base_angular_velocity.allFinite()) {
     return StabilizerFailure::NonFiniteEstimate;
   }
   if (input.foot_count < 0 || input.foot_count > kStabilizerMaxFeet) {

@@ -3,6 +3,7 @@
 #include "walk/core/config/config_node.hpp"
 #include "walk/core/error.hpp"
 #include "walk/stabilizers/dcm_feedback.hpp"
+#include "walk/stabilizers/passivity.hpp"
 #include "walk/stabilizers/zmp_admittance.hpp"
 
 namespace walk {
@@ -24,13 +25,14 @@ std::string knownNames() {
 }  // namespace
 
 const std::vector<std::string>& stabilizerNames() {
-  static const std::vector<std::string> names{"zmp_admittance", "dcm_feedback"};
+  static const std::vector<std::string> names{"zmp_admittance", "dcm_feedback", "passivity"};
   return names;
 }
 
 std::unique_ptr<Stabilizer> makeStabilizer(const std::string& name, const ConfigNode& config) {
   if (name == "zmp_admittance") return build<ZmpAdmittanceConfig, ZmpAdmittance>(config);
   if (name == "dcm_feedback") return build<DcmFeedbackConfig, DcmFeedback>(config);
+  if (name == "passivity") return build<PassivityConfig, Passivity>(config);
   throw Error("unknown stabilizer '" + name + "'; known stabilizers: " + knownNames());
 }
 

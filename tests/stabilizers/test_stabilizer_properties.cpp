@@ -32,6 +32,13 @@ const std::map<std::string, std::string>& testConfigs() {
       {"dcm_feedback",
        "type: dcm_feedback\ncom_height: 0.8\ngravity: 9.81\ncontrol_period: 0.001\n"
        "k_p: 3.0\nk_i: 0.5\nintegral_limit: 0.05\n"},
+      // The LIPM plant's mass, a sole larger than the CoP excursions of the convergence test.
+      {"passivity",
+       "type: passivity\nmass: 30.0\ngravity: 9.81\ncontrol_period: 0.001\n"
+       "com_stiffness: [300, 300, 3000]\ncom_damping: [150, 150, 600]\n"
+       "orientation_stiffness: [300, 300, 150]\norientation_damping: [30, 30, 15]\n"
+       "weights: {force: 1.0, torque: 1.0e-2, regularization: 1.0e-10}\nmu: 0.5\n"
+       "sole_length: 0.3\nsole_width: 0.3\n"},
   };
   return configs;
 }
@@ -180,7 +187,7 @@ TEST(StabilizerFactory, UnknownNameListsTheKnownOnes) {
     for (const std::string& n : stabilizerNames()) EXPECT_NE(msg.find(n), std::string::npos) << msg;
   }
   try {
-    makeStabilizer(ConfigFile::parse("type: passivity\n", "x.yaml").root());
+    makeStabilizer(ConfigFile::parse("type: hip_strategy\n", "x.yaml").root());
     FAIL() << "accepted an unknown type";
   } catch (const Error& e) {
     const std::string msg = e.what();

@@ -4,6 +4,9 @@
 /// (controller.type), beside walk::sim's built-ins `passive` and `hold`:
 ///   balance   position-controlled balance: state observer + zmp_admittance | dcm_feedback
 ///             + whole-body IK (position_balance_controller.hpp)
+///   torque_balance  torque-controlled balance: state observer + passivity (CoM and trunk
+///             spring-dampers, contact-force QP) + J^T f and gravity torques
+///             (torque_balance_controller.hpp)
 
 #include "walk/sim/controller.hpp"
 

@@ -41,6 +41,8 @@ enum class StabilizerFailure {
   NoContact,            ///< no foot in contact, or the feet carry no normal force (no ZMP)
   MissingSupportPolygon,///< the support polygon is absent or empty
   BadFootCount,         ///< foot_count outside 0..kStabilizerMaxFeet
+  ForceDistributionFailed,  ///< the contact-force QP found no solution (infeasible, invalid
+                            ///< contact data, iteration limit without a finite point)
 };
 
 /// Static English description of a failure reason ("none", "non-finite reference", ...).
@@ -50,6 +52,7 @@ const char* describe(StabilizerFailure failure);
 enum class StabilizerCommand {
   ComPosition,  ///< the desired CoM (position-controlled robot: whole-body IK tracks it)
   Zmp,          ///< the desired ZMP (realised by foot wrenches / foot admittance)
+  FootWrenches, ///< the desired ground-on-foot wrenches (torque-controlled robot: J^T f)
 };
 
 /// The reference the stabilizer tracks (from a pattern generator, or a constant stance with
@@ -60,6 +63,10 @@ struct StabilizerReference {
   Eigen::Vector3d com_velocity = Eigen::Vector3d::Zero();  ///< xd_ref (3) [m/s]
   Eigen::Vector2d zmp = Eigen::Vector2d::Zero();           ///< p_ref (2) [m]
   Eigen::Vector2d dcm = Eigen::Vector2d::Zero();           ///< xi_ref (2) [m]
+  /// Desired base orientation world_R_base (unit quaternion) and angular velocity (world axes)
+  /// [rad/s], for the laws that control the trunk orientation (passivity); upright by default.
+  Eigen::Quaterniond base_orientation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d base_angular_velocity = Eigen::Vector3d::Zero();
 };
 
 /// The estimated floating-base state (from the estimator, never from simulator ground truth).
@@ -68,13 +75,18 @@ struct StabilizerEstimate {
   Eigen::Vector3d com_velocity = Eigen::Vector3d::Zero();  ///< xd (3) [m/s]
   /// Base orientation world_R_base (unit quaternion).
   Eigen::Quaterniond base_orientation = Eigen::Quaterniond::Identity();
+  /// Base angular velocity omega_B, world axes [rad/s].
+  Eigen::Vector3d base_angular_velocity = Eigen::Vector3d::Zero();
 };
 
 /// One foot's force/torque measurement: the ground-on-robot wrench (world axes, moment about
-/// wrench.point) and whether the foot is in contact (from F/T thresholds or the schedule).
+/// wrench.point) and whether the foot is in contact (from F/T thresholds or the schedule), and
+/// the estimated sole pose (world_T_sole: origin at the sole frame, z the sole normal), which
+/// the force-distributing stabilizers use as the contact frame.
 struct StabilizerFoot {
   ContactWrench wrench;
   bool in_contact = false;
+  Eigen::Isometry3d sole = Eigen::Isometry3d::Identity();
 };
 
 /// Everything a stabilizer sees in one control period.
@@ -104,7 +116,7 @@ struct StabilizerOutput {
   /// Measured ZMP (2) [m] the law used (the reference ZMP if the law does not measure it).
   Eigen::Vector2d measured_zmp = Eigen::Vector2d::Zero();
   /// Desired ground-on-foot wrenches (world axes, moment about each foot's wrench.point); only
-  /// meaningful when has_foot_wrenches (no stabilizer of this increment distributes them yet).
+  /// meaningful when has_foot_wrenches (passivity fills them; zero for a foot not in contact).
   std::array<ContactWrench, kStabilizerMaxFeet> foot_wrenches{};
   bool has_foot_wrenches = false;
   /// True if the desired ZMP was moved onto the support polygon's boundary (saturated).

@@ -18,7 +18,7 @@ namespace walk {
 
 class ConfigNode;
 
-/// The registered names, in registration order ("zmp_admittance", "dcm_feedback").
+/// The registered names, in registration order ("zmp_admittance", "dcm_feedback", "passivity").
 const std::vector<std::string>& stabilizerNames();
 
 /// Builds the stabilizer `name` from `config` (the map of its config keys, loaded strictly).
