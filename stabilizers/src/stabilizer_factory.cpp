@@ -4,6 +4,7 @@
 #include "walk/core/error.hpp"
 #include "walk/stabilizers/dcm_feedback.hpp"
 #include "walk/stabilizers/hip_strategy.hpp"
+#include "walk/stabilizers/passivity.hpp"
 #include "walk/stabilizers/zmp_admittance.hpp"
 
 namespace walk {
@@ -25,7 +26,8 @@ std::string knownNames() {
 }  // namespace
 
 const std::vector<std::string>& stabilizerNames() {
-  static const std::vector<std::string> names{"zmp_admittance", "dcm_feedback", "hip_strategy"};
+  static const std::vector<std::string> names{"zmp_admittance", "dcm_feedback", "hip_strategy",
+                                              "passivity"};
   return names;
 }
 
@@ -33,6 +35,7 @@ std::unique_ptr<Stabilizer> makeStabilizer(const std::string& name, const Config
   if (name == "zmp_admittance") return build<ZmpAdmittanceConfig, ZmpAdmittance>(config);
   if (name == "dcm_feedback") return build<DcmFeedbackConfig, DcmFeedback>(config);
   if (name == "hip_strategy") return build<HipStrategyConfig, HipStrategy>(config);
+  if (name == "passivity") return build<PassivityConfig, Passivity>(config);
   throw Error("unknown stabilizer '" + name + "'; known stabilizers: " + knownNames());
 }
 

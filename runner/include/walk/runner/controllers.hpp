@@ -6,6 +6,9 @@
 ///             + whole-body IK (position_balance_controller.hpp)
 ///   walking   position-controlled biped walking a footstep plan: pattern generator + the same
 ///             loop with swing feet and touch-down handling (walking_controller.hpp)
+///   torque_balance  torque-controlled balance: state observer + passivity (CoM and trunk
+///             spring-dampers, contact-force QP) + J^T f and gravity torques
+///             (torque_balance_controller.hpp)
 
 #include "walk/sim/controller.hpp"
 
