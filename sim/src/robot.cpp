@@ -81,6 +81,9 @@ struct Robot::Impl final : StepHook {
     std::vector<ShapeSpec> shapes;
     std::vector<dGeomID> geoms;
     BodySensor* sensor = nullptr;
+    double urdf_mass = 0.0;  // mass before RobotConfig::mass_scale
+    int link_index = 0;      // index of `link` in links
+    bool foot = false;       // the body of a foot link
   };
   struct JointInfo {
     std::string name;
@@ -127,7 +130,7 @@ struct Robot::Impl final : StepHook {
   std::vector<std::string> link_names, joint_names;
   Eigen::VectorXd lower, upper, effort;
   dJointID base_weld = nullptr;
-  double total_mass = 0.0;
+  double total_mass = 0.0, urdf_mass = 0.0;
 
   // State and command.
   Eigen::VectorXd q, qd, tau;
@@ -390,15 +393,22 @@ void Robot::Impl::build(const std::string& xml, const std::string& source) {
     BodyInfo& b = bodies[static_cast<std::size_t>(it.body)];
     if (it.link->inertial && it.link->inertial->mass > 0.0) {
       const urdf::Inertial& in = *it.link->inertial;
+      // Model error: mass and rotational inertia scaled by the same factor s (the link's
+      // density scaled), so the link's CoM and radii of gyration are unchanged.
+      const auto scale = config.mass_scale.find(it.link->name);
+      const double s = scale == config.mass_scale.end() ? 1.0 : scale->second;
+      const double mass = s * in.mass;
       const Eigen::Isometry3d t = it.in_body * toIsometry(in.origin);
       Eigen::Matrix3d i_local;
       i_local << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      i_local *= s;
       const Eigen::Vector3d c = t.translation();
       // Inertia about the body link origin: R I R^T + m (|c|^2 E - c c^T).
       b.inertia += t.linear() * i_local * t.linear().transpose() +
-                   in.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
-      b.first_moment += in.mass * c;
-      b.mass += in.mass;
+                   mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+      b.first_moment += mass * c;
+      b.mass += mass;
+      b.urdf_mass += in.mass;
     }
     for (std::size_t ci = 0; ci < it.link->collision_array.size(); ++ci) {
       const urdf::CollisionSharedPtr& col = it.link->collision_array[ci];
@@ -506,6 +516,7 @@ void Robot::Impl::build(const std::string& xml, const std::string& source) {
     if (b.mass <= 0.0) {
       // A massless moving link: ODE needs a positive mass; give it 1 g at the link origin.
       b.mass = 1e-3;
+      b.urdf_mass = 1e-3;
       b.inertia = 1e-7 * Eigen::Matrix3d::Identity();
       b.first_moment.setZero();
     }
@@ -514,6 +525,8 @@ void Robot::Impl::build(const std::string& xml, const std::string& source) {
                            b.com * b.com.transpose());
     b.inertia = 0.5 * (b.inertia + b.inertia.transpose()).eval();
     total_mass += b.mass;
+    urdf_mass += b.urdf_mass;
+    b.link_index = link_index.at(b.link);
   }
 
   // ODE mass of each body, checked before any ODE body exists.
@@ -675,6 +688,10 @@ void validate(const RobotConfig& c) {
   const Eigen::Vector3d& v = c.base_linear_velocity;
   require(v.allFinite() && v.norm() <= kMaxBaseLinearVelocity, "robot.base_linear_velocity",
           "a norm of at most 1e3 m/s", v.norm());
+  for (const auto& [link, factor] : c.mass_scale) {
+    require(factor > 0 && factor <= kMaxMassScale, "robot.mass_scale." + link,
+            "a factor in (0, 100]", factor);
+  }
   const Eigen::Vector3d& w = c.base_angular_velocity;
   require(w.allFinite() && w.norm() <= kMaxBaseAngularVelocity, "robot.base_angular_velocity",
           "a norm of at most 1e4 rad/s", w.norm());
@@ -699,6 +716,11 @@ Robot::Robot(World& world, const RobotConfig& config) : impl_(std::make_unique<I
     xml = s.str();
   }
   m.build(xml, source);
+  for (const auto& [link, factor] : config.mass_scale) {
+    if (m.link_index.count(link) == 0) {
+      throw Error("robot.mass_scale." + link + ": no link named '" + link + "' in " + source);
+    }
+  }
   const Eigen::Index n = static_cast<Eigen::Index>(m.joints.size());
   m.q = Eigen::VectorXd::Zero(n);
   m.qd = Eigen::VectorXd::Zero(n);
@@ -709,9 +731,10 @@ Robot::Robot(World& world, const RobotConfig& config) : impl_(std::make_unique<I
     }
     const int l = linkIndex(f);
     m.feet.push_back(l);
-    auto& b = m.bodies[static_cast<std::size_t>(m.links[static_cast<std::size_t>(l)].body)];
-    if (!b.sensor) b.sensor = m.w->addSensor(b.id);
+    m.bodies[static_cast<std::size_t>(m.links[static_cast<std::size_t>(l)].body)].foot = true;
   }
+  // A contact sensor on every body: foot wrenches and the terrain contacts of the others.
+  for (auto& b : m.bodies) b.sensor = m.w->addSensor(b.id);
   m.w->hooks.push_back(&m);
   setState(config.base_pose, config.q, config.base_linear_velocity, config.base_angular_velocity,
            config.qd);
@@ -836,6 +859,14 @@ Eigen::Vector3d Robot::linkAcceleration(int link) const {
 }
 
 double Robot::totalMass() const { return impl_->total_mass; }
+double Robot::urdfMass() const { return impl_->urdf_mass; }
+
+int Robot::nonFootTerrainContact() const {
+  for (const auto& b : impl_->bodies) {
+    if (!b.foot && b.sensor && b.sensor->last.terrain_contacts > 0) return b.link_index;
+  }
+  return -1;
+}
 
 Eigen::Vector3d Robot::centerOfMass() const {
   Eigen::Vector3d c = Eigen::Vector3d::Zero();

@@ -29,6 +29,31 @@ std::string summaryJson(const Scenario& scenario, const RunResult& r,
   j["max_com_displacement"] = r.max_com_displacement;
   j["max_base_tilt"] = r.max_base_tilt;
   j["log"] = log_path;
+  // Scoring (simulation.hpp): survival, non-foot contact, ground-truth metrics.
+  j["survived"] = r.survived;
+  j["non_foot_contact"] = r.non_foot_contact;
+  j["non_foot_contact_time"] = r.non_foot_contact_time;
+  j["non_foot_contact_body"] = r.non_foot_contact_body;
+  j["torque_rms"] = r.torque_rms;
+  j["final_com_displacement"] = r.final_com_displacement;
+  j["base_tilt_rms"] = r.base_tilt_rms;
+  j["initial_com"] = {r.initial_com.x(), r.initial_com.y(), r.initial_com.z()};
+  j["total_mass"] = r.total_mass;
+  j["settle_tolerance"] = scenario.setup.run.settle_tolerance;
+  nlohmann::ordered_json polygon = nlohmann::ordered_json::array();
+  for (const Eigen::Vector2d& v : r.initial_support_polygon) polygon.push_back({v.x(), v.y()});
+  j["initial_support_polygon"] = polygon;
+  nlohmann::ordered_json pushes = nlohmann::ordered_json::array();
+  for (const DisturbanceScore& d : r.disturbances) {
+    nlohmann::ordered_json e;
+    e["start"] = d.start;
+    e["end"] = d.end;
+    e["com_offset_at_end"] = d.com_offset_at_end;
+    e["max_com_offset"] = d.max_com_offset;
+    e["settle_time"] = d.settle_time;
+    pushes.push_back(e);
+  }
+  j["disturbances"] = pushes;
   return j.dump(2) + "\n";
 }
 

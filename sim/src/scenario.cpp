@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <urdf_model/model.h>
+
 #include "urdf_scan.hpp"
 #include "walk/core/config/config_writer.hpp"
 #include "walk/core/data_path.hpp"
@@ -96,7 +98,9 @@ void loadTerrain(const ConfigNode& n, TerrainConfig& t) {
                                 {{"plane", TerrainType::Plane},
                                  {"slope", TerrainType::Slope},
                                  {"stairs", TerrainType::Stairs},
-                                 {"rough", TerrainType::Rough}});
+                                 {"rough", TerrainType::Rough},
+                                 {"platforms", TerrainType::Platforms},
+                                 {"tilting", TerrainType::Tilting}});
   n.optional("height", t.height);
   switch (t.type) {
     case TerrainType::Plane: break;
@@ -117,6 +121,34 @@ void loadTerrain(const ConfigNode& n, TerrainConfig& t) {
       n.optional("rough_extent", t.rough_extent, NumberCheck::positive());
       n.optional("rough_amplitude", t.rough_amplitude, NumberCheck::nonNegative());
       n.optional("rough_seed", t.rough_seed);
+      break;
+    case TerrainType::Platforms:
+      if (auto list = n.optionalChild("platforms")) {
+        list->expectSequence();
+        if (list->size() < 1 || list->size() > static_cast<std::size_t>(kMaxPlatforms)) {
+          list->fail("expected a list of 1.." + std::to_string(kMaxPlatforms) +
+                     " platforms, got " + std::to_string(list->size()));
+        }
+        t.platforms.clear();
+        for (const ConfigNode& e : list->elements()) {
+          e.expectMap();
+          PlatformConfig p;
+          e.required("position", p.position, NumberCheck::between(-kMaxTerrainSize, kMaxTerrainSize));
+          e.optional("size", p.size, NumberCheck::between(0, kMaxTerrainSize));
+          if (!(p.size.minCoeff() > 0)) e.fail("size", "expected edge lengths > 0 m");
+          e.optional("amplitude", p.amplitude, NumberCheck::between(0, kMaxPlatformAmplitude));
+          e.optional("frequency", p.frequency, NumberCheck::between(0, kMaxPlatformFrequency));
+          e.optional("phase", p.phase, NumberCheck::between(-1e3, 1e3));
+          t.platforms.push_back(p);
+        }
+      }
+      break;
+    case TerrainType::Tilting:
+      n.optional("tilt_axis", t.tilt_axis, NumberCheck::between(-1e3, 1e3));
+      n.optional("tilt_angle", t.tilt_angle, NumberCheck::between(-1.57, 1.57));
+      n.optional("tilt_start", t.tilt_start, NumberCheck::between(0, 1e9));
+      n.optional("tilt_duration", t.tilt_duration, NumberCheck::positive());
+      n.optional("tilt_extent", t.tilt_extent, NumberCheck::positive());
       break;
   }
 }
@@ -159,8 +191,8 @@ void loadRobot(const ConfigNode& n, const std::string& directory, const PostureR
   n.optionalChoice<ActuatorMode>("actuation", r.actuation,
                                  {{"servo", ActuatorMode::Servo}, {"torque", ActuatorMode::Torque}});
   // Joint order of the URDF (document order), for joints given by name.
-  const std::vector<std::string> names =
-      detail::scanUrdf(readText(urdf_node, r.urdf), r.urdf).joint_order;
+  const detail::UrdfScan scan = detail::scanUrdf(readText(urdf_node, r.urdf), r.urdf);
+  const std::vector<std::string>& names = scan.joint_order;
   const Eigen::Index nq = static_cast<Eigen::Index>(names.size());
   r.q = Eigen::VectorXd::Zero(nq);
   double base_height = 0.0;
@@ -205,6 +237,15 @@ void loadRobot(const ConfigNode& n, const std::string& directory, const PostureR
   n.optional("base_linear_velocity", r.base_linear_velocity);
   n.optional("base_angular_velocity", r.base_angular_velocity);
   n.optional("feet", r.feet);
+  if (auto m = n.optionalChild("mass_scale")) {
+    m->expectMap();
+    for (const std::string& link : m->keys()) {
+      if (!scan.model->getLink(link)) m->fail(link, "the robot has no link '" + link + "'");
+      const double factor = m->required<double>(link, NumberCheck::between(0, kMaxMassScale));
+      if (!(factor > 0)) m->fail(link, "expected a factor in (0, 100], got 0");
+      r.mass_scale[link] = factor;
+    }
+  }
   r.qd = Eigen::VectorXd::Zero(nq);
 }
 
@@ -244,6 +285,11 @@ Scenario loadFrom(ConfigFile& file, const std::string& source, const std::string
     f->optional("height_ratio", setup.run.fall_height_ratio, NumberCheck::between(0, 0.999));
     f->optional("tilt", setup.run.fall_tilt, NumberCheck::positive());
     f->optional("stop", setup.run.stop_on_fall);
+    f->optional("non_foot_contact", setup.run.fall_on_non_foot_contact);
+  }
+  if (auto sc = root.optionalChild("scoring")) {
+    sc->expectMap();
+    sc->optional("settle_tolerance", setup.run.settle_tolerance, NumberCheck::positive());
   }
   if (auto d = root.optionalChild("divergence")) {
     d->expectMap();
@@ -331,6 +377,7 @@ std::string dumpScenario(const Scenario& s) {
   w.write("joints", u.robot.q);
   w.write("feet", u.robot.feet);
   w.write("actuation", actuatorModeName(u.robot.actuation));
+  if (!u.robot.mass_scale.empty()) w.write("mass_scale", u.robot.mass_scale);
   w.end();
   w.beginMap("world");
   w.write("time_step", u.world.time_step).write("gravity", u.world.gravity);
@@ -356,6 +403,18 @@ std::string dumpScenario(const Scenario& s) {
   } else if (t.type == TerrainType::Rough) {
     w.write("rough_cell", t.rough_cell).write("rough_extent", t.rough_extent);
     w.write("rough_amplitude", t.rough_amplitude).write("rough_seed", t.rough_seed);
+  } else if (t.type == TerrainType::Platforms) {
+    w.beginList("platforms");
+    for (const PlatformConfig& p : t.platforms) {
+      w.beginMap().write("position", p.position).write("size", p.size);
+      w.write("amplitude", p.amplitude).write("frequency", p.frequency);
+      w.write("phase", p.phase).end();
+    }
+    w.end();
+  } else if (t.type == TerrainType::Tilting) {
+    w.write("tilt_axis", t.tilt_axis).write("tilt_angle", t.tilt_angle);
+    w.write("tilt_start", t.tilt_start).write("tilt_duration", t.tilt_duration);
+    w.write("tilt_extent", t.tilt_extent);
   }
   w.end();
   w.beginMap("sensors").beginMap("imu");
@@ -370,8 +429,9 @@ std::string dumpScenario(const Scenario& s) {
   w.beginMap("log").write("rate", u.run.log_rate).write("digits", u.run.log_digits).end();
   w.beginMap("fall");
   w.write("height_ratio", u.run.fall_height_ratio).write("tilt", u.run.fall_tilt);
-  w.write("stop", u.run.stop_on_fall);
+  w.write("stop", u.run.stop_on_fall).write("non_foot_contact", u.run.fall_on_non_foot_contact);
   w.end();
+  w.beginMap("scoring").write("settle_tolerance", u.run.settle_tolerance).end();
   w.beginMap("divergence");
   w.write("max_position", u.run.max_position).write("max_velocity", u.run.max_velocity);
   w.write("max_angular_velocity", u.run.max_angular_velocity);

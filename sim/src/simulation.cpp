@@ -61,12 +61,16 @@ void validate(const SimulationConfig& c, double h) {
   require(c.fall_height_ratio >= 0 && c.fall_height_ratio < 1, "fall.height_ratio",
           "a number in [0, 1)", c.fall_height_ratio);
   require(c.fall_tilt > 0, "fall.tilt", "a number > 0", c.fall_tilt);
+  require(c.settle_tolerance > 0 && std::isfinite(c.settle_tolerance), "scoring.settle_tolerance",
+          "a number > 0 m", c.settle_tolerance);
   wholeSteps(1.0 / c.control_rate, h, "controller.rate");
   wholeSteps(1.0 / c.log_rate, h, "log.rate");
 }
 
 Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller> controller)
-    : setup_(setup), controller_(std::move(controller)) {
+    : setup_(setup),
+      controller_(std::move(controller)),
+      support_polygon_(World::kMaxRecordedContacts) {
   if (!controller_) throw Error("Simulation: no controller given");
   validate(setup.world);
   const double h = setup.world.time_step;
@@ -108,6 +112,27 @@ Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller>
   initial_height_ = b.z() - world_->terrainHeight(b.x(), b.y());
   initial_com_ = robot_->centerOfMass();
 
+  // Scoring buffers: nothing is allocated while stepping.
+  result_.initial_com = initial_com_;
+  result_.total_mass = robot_->totalMass();
+  result_.initial_support_polygon.reserve(static_cast<std::size_t>(World::kMaxRecordedContacts));
+  support_points_.resize(2, World::kMaxRecordedContacts);
+  std::size_t longest_link = 0;
+  for (const std::string& l : robot_->linkNames()) longest_link = std::max(longest_link, l.size());
+  result_.non_foot_contact_body.reserve(longest_link);
+  for (std::size_t i = 0; i < push_begin_.size(); ++i) {
+    score_end_.push_back(std::min(push_end_[i], total_steps_));
+    DisturbanceScore d;
+    d.start = setup.pushes[i].start;
+    d.end = static_cast<double>(score_end_[i]) * h;
+    result_.disturbances.push_back(d);
+  }
+  if (!push_begin_.empty()) {
+    trace_stride_ = std::max<std::int64_t>(1, (total_steps_ + kMaxComTrace - 1) / kMaxComTrace);
+    com_trace_.resize(static_cast<std::size_t>(total_steps_ / trace_stride_ + 1));
+    com_trace_[0] = initial_com_.head<2>();
+  }
+
   sensor_reader_->resize(first_row_);
   soles_.resize(robot_->feet().size());
   first_soles_.resize(robot_->feet().size());
@@ -122,7 +147,7 @@ Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller>
   context.robot.upper_limits = robot_->upperLimits();
   context.robot.effort_limits = robot_->effortLimits();
   context.robot.feet = robot_->feet();
-  context.robot.total_mass = robot_->totalMass();
+  context.robot.total_mass = robot_->urdfMass();  // the URDF's, not robot.mass_scale's
   context.control_period = static_cast<double>(control_steps_) * h;
   context.time_step = h;
   context.urdf = setup.robot.urdf;
@@ -219,25 +244,38 @@ bool Simulation::step(CsvLog* log) {
     stopped_ = true;
     return false;
   }
-  // Excursions and fall.
+  // Excursions, scores and fall.
   const Eigen::Isometry3d base = robot_->basePose();
   const double tilt = std::acos(std::clamp(base.linear()(2, 2), -1.0, 1.0));
+  const Eigen::Vector3d com = robot_->centerOfMass();
   result_.max_base_tilt = std::max(result_.max_base_tilt, tilt);
-  result_.max_com_displacement = std::max(
-      result_.max_com_displacement, (robot_->centerOfMass() - initial_com_).head<2>().norm());
+  result_.max_com_displacement =
+      std::max(result_.max_com_displacement, (com - initial_com_).head<2>().norm());
+  score(com, tilt);
+  if (!result_.non_foot_contact) {
+    const int link = robot_->nonFootTerrainContact();
+    if (link >= 0) {
+      result_.non_foot_contact = true;
+      result_.non_foot_contact_time = world_->time();
+      result_.non_foot_contact_body = robot_->linkNames()[static_cast<std::size_t>(link)];
+    }
+  }
   if (!result_.fell && setup_.robot.base == BaseType::Floating) {
     const Eigen::Vector3d p = base.translation();
     const double height = p.z() - world_->terrainHeight(p.x(), p.y());
     const bool low = setup_.run.fall_height_ratio > 0 &&
                      height < setup_.run.fall_height_ratio * initial_height_;
-    if (low || tilt > setup_.run.fall_tilt) {
+    const bool touched = setup_.run.fall_on_non_foot_contact && result_.non_foot_contact;
+    if (low || tilt > setup_.run.fall_tilt || touched) {
       result_.fell = true;
       result_.fall_time = world_->time();
       if (setup_.run.stop_on_fall) {
         result_.status = RunStatus::Fell;
         std::ostringstream s;
         s << "robot fell at t = " << world_->time() << " s (base height " << height
-          << " m, tilt " << tilt << " rad)";
+          << " m, tilt " << tilt << " rad";
+        if (touched) s << ", link '" << result_.non_foot_contact_body << "' touched the ground";
+        s << ")";
         result_.message = s.str();
         stopped_ = true;
         return false;
@@ -272,7 +310,72 @@ RunResult Simulation::run(CsvLog* log, const std::function<void(double)>& progre
   result_.solver_messages = world_->solverMessages();
   result_.final_base_position = robot_->basePose().translation();
   result_.final_com = robot_->centerOfMass();
+  finishScores();
   return result_;
+}
+
+void Simulation::score(const Eigen::Vector3d& com, double tilt) {
+  torque_square_sum_ += robot_->jointTorques().squaredNorm();
+  tilt_square_sum_ += tilt * tilt;
+  ++scored_steps_;
+  const std::int64_t k = world_->stepCount();  // the state at t_k, after the k-th step
+  const double d = (com - initial_com_).head<2>().norm();
+  for (std::size_t i = 0; i < score_end_.size(); ++i) {
+    if (k > push_begin_[i] && k <= score_end_[i]) {
+      DisturbanceScore& s = result_.disturbances[i];
+      s.max_com_offset = std::max(s.max_com_offset, d);
+      if (k == score_end_[i]) s.com_offset_at_end = d;
+    }
+  }
+  if (!com_trace_.empty() && k % trace_stride_ == 0) {
+    com_trace_[static_cast<std::size_t>(k / trace_stride_)] = com.head<2>();
+  }
+  if (k == kSupportPolygonStep) {
+    const std::span<const Eigen::Vector3d> points = world_->robotTerrainContacts();
+    const Eigen::Index n = static_cast<Eigen::Index>(points.size());
+    for (Eigen::Index j = 0; j < n; ++j) {
+      support_points_.col(j) = points[static_cast<std::size_t>(j)].head<2>();
+    }
+    if (support_polygon_.compute(support_points_.leftCols(n), 1e-9)) {
+      for (int i = 0; i < support_polygon_.size(); ++i) {
+        result_.initial_support_polygon.push_back(support_polygon_.vertex(i));
+      }
+    }
+  }
+}
+
+void Simulation::finishScores() {
+  const double n = static_cast<double>(scored_steps_) * robot_->nq();
+  result_.torque_rms = n > 0 ? std::sqrt(torque_square_sum_ / n) : 0.0;
+  result_.base_tilt_rms =
+      scored_steps_ > 0 ? std::sqrt(tilt_square_sum_ / static_cast<double>(scored_steps_)) : 0.0;
+  result_.final_com_displacement = (result_.final_com - initial_com_).head<2>().norm();
+  result_.survived = result_.status == RunStatus::Completed && !result_.fell &&
+                     !result_.non_foot_contact;
+  // Settle times: the last trace sample after the push's end farther than the tolerance from
+  // the final CoM; the CoM has settled from the next sample on.
+  const double h = world_->timeStep();
+  const bool completed =
+      result_.status == RunStatus::Completed && world_->stepCount() == total_steps_;
+  const Eigen::Vector2d final_xy = result_.final_com.head<2>();
+  const double tol = setup_.run.settle_tolerance;
+  for (std::size_t i = 0; i < score_end_.size(); ++i) {
+    DisturbanceScore& d = result_.disturbances[i];
+    d.settle_time = -1.0;
+    const std::int64_t e = score_end_[i];
+    if (!completed || e >= total_steps_ || com_trace_.empty()) continue;
+    const std::int64_t first = (e + trace_stride_ - 1) / trace_stride_;
+    std::int64_t last_out = -1;
+    for (std::int64_t j = static_cast<std::int64_t>(com_trace_.size()) - 1; j >= first; --j) {
+      if ((com_trace_[static_cast<std::size_t>(j)] - final_xy).norm() > tol) {
+        last_out = j;
+        break;
+      }
+    }
+    const std::int64_t settled =
+        last_out < 0 ? e : std::min((last_out + 1) * trace_stride_, total_steps_);
+    d.settle_time = static_cast<double>(std::max<std::int64_t>(settled - e, 0)) * h;
+  }
 }
 
 }  // namespace walk::sim

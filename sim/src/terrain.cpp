@@ -1,5 +1,6 @@
 #include "walk/sim/terrain.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "walk/core/error.hpp"
@@ -12,16 +13,36 @@ std::string terrainTypeName(TerrainType type) {
     case TerrainType::Slope: return "slope";
     case TerrainType::Stairs: return "stairs";
     case TerrainType::Rough: return "rough";
+    case TerrainType::Platforms: return "platforms";
+    case TerrainType::Tilting: return "tilting";
   }
   return "?";
 }
 
 TerrainType terrainTypeFromName(const std::string& name) {
   for (TerrainType t : {TerrainType::Plane, TerrainType::Slope, TerrainType::Stairs,
-                        TerrainType::Rough}) {
+                        TerrainType::Rough, TerrainType::Platforms, TerrainType::Tilting}) {
     if (terrainTypeName(t) == name) return t;
   }
-  throw Error("terrain.type: expected one of plane, slope, stairs, rough; got '" + name + "'");
+  throw Error(
+      "terrain.type: expected one of plane, slope, stairs, rough, platforms, tilting; got '" +
+      name + "'");
+}
+
+std::vector<PlatformConfig> defaultPlatforms() {
+  PlatformConfig right, left;
+  right.position = Eigen::Vector2d(0.0, -0.1);
+  left.position = Eigen::Vector2d(0.0, 0.1);
+  return {right, left};
+}
+
+double platformOffset(const PlatformConfig& p, double t) {
+  return p.amplitude * std::sin(2.0 * M_PI * p.frequency * t + p.phase);
+}
+
+double tiltAngleAt(double tilt_angle, double tilt_start, double tilt_duration, double t) {
+  const double u = std::clamp((t - tilt_start) / tilt_duration, 0.0, 1.0);
+  return tilt_angle * u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
 }
 
 namespace {
@@ -69,6 +90,39 @@ void validate(const TerrainConfig& c) {
               "a number in [0, 1e4] m", c.rough_amplitude);
       require(c.rough_extent / c.rough_cell <= 400, "rough_extent / rough_cell",
               "at most 400 cells per side", c.rough_extent / c.rough_cell);
+      break;
+    case TerrainType::Platforms: {
+      const int n = static_cast<int>(c.platforms.size());
+      require(n >= 1 && n <= kMaxPlatforms, "platforms", "a list of 1..64 platforms", n);
+      for (int i = 0; i < n; ++i) {
+        const PlatformConfig& p = c.platforms[static_cast<std::size_t>(i)];
+        const std::string key = "terrain.platforms[" + std::to_string(i) + "].";
+        for (int k = 0; k < 2; ++k) {
+          walk::require(coordinate(p.position[k]), key + "position",
+                        "coordinates within +-1e4 m", p.position[k]);
+        }
+        for (int k = 0; k < 3; ++k) {
+          walk::require(length(p.size[k]), key + "size", "edge lengths in (0, 1e4] m",
+                        p.size[k]);
+        }
+        walk::require(p.amplitude >= 0 && p.amplitude <= kMaxPlatformAmplitude,
+                      key + "amplitude", "a number in [0, 1] m", p.amplitude);
+        walk::require(p.frequency >= 0 && p.frequency <= kMaxPlatformFrequency,
+                      key + "frequency", "a number in [0, 100] Hz", p.frequency);
+        walk::require(std::abs(p.phase) <= 1e3, key + "phase", "a number within +-1e3 rad",
+                      p.phase);
+      }
+      break;
+    }
+    case TerrainType::Tilting:
+      require(std::abs(c.tilt_axis) <= 1e3, "tilt_axis", "a number within +-1e3 rad",
+              c.tilt_axis);
+      require(std::abs(c.tilt_angle) < M_PI / 2, "tilt_angle", "|angle| < pi/2", c.tilt_angle);
+      require(c.tilt_start >= 0 && c.tilt_start <= 1e9, "tilt_start", "a time in [0, 1e9] s",
+              c.tilt_start);
+      require(c.tilt_duration > 0 && c.tilt_duration <= 1e9, "tilt_duration",
+              "a duration in (0, 1e9] s", c.tilt_duration);
+      require(length(c.tilt_extent), "tilt_extent", "a number in (0, 1e4] m", c.tilt_extent);
       break;
   }
 }

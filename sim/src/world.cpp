@@ -111,6 +111,13 @@ void World::Impl::collide(dGeomID g1, dGeomID g2) {
 
   const int n = dCollide(g1, g2, config.contact.max_contacts, &contact_buffer[0].geom,
                          sizeof(dContact));
+  // Terrain on one side (static or moving ground): the other side's body counts the contact,
+  // and robot geometry records the contact point.
+  const unsigned long cat1 = dGeomGetCategoryBits(g1), cat2 = dGeomGetCategoryBits(g2);
+  const bool terrain1 = (cat1 & kTerrainCategory) != 0, terrain2 = (cat2 & kTerrainCategory) != 0;
+  const bool with_terrain = terrain1 != terrain2;
+  const bool robot_on_terrain =
+      with_terrain && ((terrain1 ? cat2 : cat1) & kRobotCategory) != 0;
   for (int i = 0; i < n; ++i) {
     dContact& c = contact_buffer[static_cast<std::size_t>(i)];
     c.surface = surface;
@@ -118,6 +125,12 @@ void World::Impl::collide(dGeomID g1, dGeomID g2) {
     dJointAttach(j, b1, b2);
     auto* s1 = b1 ? static_cast<BodySensor*>(dBodyGetData(b1)) : nullptr;
     auto* s2 = b2 ? static_cast<BodySensor*>(dBodyGetData(b2)) : nullptr;
+    if (with_terrain) {
+      if (BodySensor* s = terrain1 ? s2 : s1) ++s->terrain_now;
+      if (robot_on_terrain && robot_terrain_points.size() < robot_terrain_points.capacity()) {
+        robot_terrain_points.push_back(toEigen(c.geom.pos));
+      }
+    }
     if (s1 || s2) {
       FeedbackRecord* r = nextFeedback();
       r->sensor1 = s1;
@@ -158,6 +171,7 @@ World::World(const WorldConfig& config) : impl_(std::make_unique<Impl>()) {
   m.surface.soft_erp = config.contact.erp(h);
   m.surface.soft_cfm = config.contact.cfm(h);
   m.contact_buffer.resize(static_cast<std::size_t>(config.contact.max_contacts));
+  m.robot_terrain_points.reserve(static_cast<std::size_t>(kMaxRecordedContacts));
 
   // Terrain geometry.
   const TerrainConfig& t = config.terrain;
@@ -175,9 +189,16 @@ World::World(const WorldConfig& config) : impl_(std::make_unique<Impl>()) {
     const double a = t.slope_angle, d = t.slope_direction;
     const Eigen::Vector3d n(-std::sin(a) * std::cos(d), -std::sin(a) * std::sin(d), std::cos(a));
     addStatic(dCreatePlane(m.terrain_space, n.x(), n.y(), n.z(), n.z() * t.height));
-  } else {
+  } else if (t.type == TerrainType::Platforms) {
+    // The floor: the bottom of the deepest platform.
+    double depth = 0.0;
+    for (const PlatformConfig& p : t.platforms) depth = std::max(depth, p.size.z());
+    m.floor_height = t.height - depth;
+    addStatic(dCreatePlane(m.terrain_space, 0, 0, 1, m.floor_height));
+  } else if (t.type != TerrainType::Tilting) {
     addStatic(dCreatePlane(m.terrain_space, 0, 0, 1, t.height));
   }
+  m.buildMovingTerrain();
   if (t.type == TerrainType::Stairs) {
     for (int i = 0; i < t.stair_count; ++i) {
       const double x0 = t.stair_start + i * t.stair_run;
@@ -219,6 +240,9 @@ double World::timeStep() const { return impl_->config.time_step; }
 double World::time() const { return static_cast<double>(impl_->steps) * impl_->config.time_step; }
 std::int64_t World::stepCount() const { return impl_->steps; }
 std::int64_t World::solverMessages() const { return impl_->messages; }
+std::span<const Eigen::Vector3d> World::robotTerrainContacts() const {
+  return impl_->robot_terrain_points;
+}
 
 void World::step() {
   Impl& m = *impl_;
@@ -229,6 +253,7 @@ void World::step() {
 
   // Contacts for this step.
   m.feedback_used = 0;
+  m.robot_terrain_points.clear();
   // Pairs inside the dynamic space: only free bodies collide there (robot geometry has no
   // robot bit in its collide bits), so without free bodies the pass finds nothing.
   if (!m.free_bodies.empty()) dSpaceCollide(m.dynamic_space, &m, &Impl::nearCallback);
@@ -250,7 +275,11 @@ void World::step() {
   }
 
   // Contact wrenches of this step.
-  for (BodySensor& s : m.sensors) s.last = ContactWrench{};
+  for (BodySensor& s : m.sensors) {
+    s.last = ContactWrench{};
+    s.last.terrain_contacts = s.terrain_now;
+    s.terrain_now = 0;
+  }
   for (std::size_t k = 0; k < m.feedback_used; ++k) {
     const FeedbackRecord& r = (*m.feedback_chunks[k / Impl::kChunk])[k % Impl::kChunk];
     if (r.sensor1) {
@@ -266,6 +295,8 @@ void World::step() {
   }
   dJointGroupEmpty(m.contact_group);
   ++m.steps;
+  // The moving ground at its exact pose of the new time (and the velocity of the next step).
+  if (!m.terrain_bodies.empty()) m.moveTerrain(m.steps);
   for (StepHook* hook : m.hooks) hook->afterStep();
   m.messages += detail::odeMessageCount() - messages_before;
 }
@@ -293,6 +324,8 @@ double World::terrainHeight(double x, double y) const {
       if (i < 0 || j < 0 || i >= m.rough_cells || j >= m.rough_cells) return t.height;
       return m.rough_tops[static_cast<std::size_t>(i) * m.rough_cells + j];
     }
+    case TerrainType::Platforms:
+    case TerrainType::Tilting: return m.movingTerrainHeight(x, y, time());
   }
   return t.height;
 }

@@ -21,6 +21,7 @@ inline constexpr unsigned long kFreeCategory = 4UL;
 struct BodySensor {
   dBodyID body = nullptr;
   ContactWrench last;  ///< wrench of the last completed step
+  int terrain_now = 0;  ///< terrain contact points found for the step being taken
 };
 
 /// One contact joint whose force is read back after the step.
@@ -64,6 +65,12 @@ struct World::Impl {
 
   std::vector<StepHook*> hooks;  ///< robots of this world, in creation order
 
+  // Moving ground (terrain.hpp): kinematic bodies, one per platform, or the tilting plate.
+  std::vector<dBodyID> terrain_bodies;
+  double floor_height = 0.0;  ///< platforms: the floor plane's height [m]
+  /// Robot-terrain contact points of the last step (capacity kMaxRecordedContacts, reserved).
+  std::vector<Eigen::Vector3d> robot_terrain_points;
+
   std::int64_t steps = 0;
   std::int64_t messages = 0;
   unsigned long ode_seed = 0;  ///< this world's copy of ODE's random seed (QuickStep > 8 sweeps)
@@ -72,6 +79,13 @@ struct World::Impl {
   BodySensor* addSensor(dBodyID body);
   /// Next free feedback record (grows the pool by one chunk when needed).
   FeedbackRecord* nextFeedback();
+  /// Builds the kinematic bodies of the moving grounds (in moving_terrain.cpp).
+  void buildMovingTerrain();
+  /// Places the moving ground at its pose of step k (t_k = k h) with the mean velocity of
+  /// [t_k, t_{k+1}] (terrain.hpp). Never throws, allocates nothing.
+  void moveTerrain(std::int64_t k);
+  /// Height of the moving ground under (x, y) at time t [m].
+  double movingTerrainHeight(double x, double y, double t) const;
   /// Collision callback for a pair of geoms or spaces.
   static void nearCallback(void* data, dGeomID g1, dGeomID g2);
   void collide(dGeomID g1, dGeomID g2);

@@ -43,7 +43,7 @@ struct RobotDescription {
   Eigen::VectorXd upper_limits;         ///< joint upper limits (n) [rad or m]
   Eigen::VectorXd effort_limits;        ///< joint effort limits (n) [N m or N]
   std::vector<std::string> feet;        ///< foot links, in SensorData::feet order
-  double total_mass = 0.0;              ///< [kg]
+  double total_mass = 0.0;              ///< from the URDF (robot.mass_scale not applied) [kg]
 };
 
 /// What a controller knows about the robot and the loop before the run.

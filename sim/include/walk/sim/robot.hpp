@@ -46,6 +46,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -94,7 +95,15 @@ struct RobotConfig {
   std::vector<std::string> feet;
   /// Actuation of every joint.
   ActuatorMode actuation = ActuatorMode::Servo;
+  /// Model error: link name -> factor in (0, kMaxMassScale] multiplying that link's mass and
+  /// its rotational inertia about its own CoM (the CoM stays where the URDF puts it), in the
+  /// simulated robot only. A controller that loads the URDF has the nominal model, wrong by
+  /// the factor. Unknown link names are an error naming `robot.mass_scale.<link>`.
+  std::map<std::string, double> mass_scale;
 };
+
+/// Largest factor of RobotConfig::mass_scale.
+inline constexpr double kMaxMassScale = 100.0;
 
 /// Physical ranges of a robot's initial state (a joint at 1.8e308 rad makes ODE assert).
 /// Largest |q_i| [rad or m] and |qd_i| [rad/s or m/s].
@@ -189,8 +198,11 @@ class Robot {
   void trackAcceleration(int link);
 
   /// Total mass [kg], whole-body CoM [m], its velocity [m/s] and linear momentum [kg m/s],
-  /// world coordinates (sums over the ODE bodies).
+  /// world coordinates (sums over the ODE bodies; with RobotConfig::mass_scale applied).
   double totalMass() const;
+  /// Total mass the URDF gives [kg], before RobotConfig::mass_scale (what a controller's model
+  /// of the robot has).
+  double urdfMass() const;
   Eigen::Vector3d centerOfMass() const;
   Eigen::Vector3d centerOfMassVelocity() const;
   Eigen::Vector3d linearMomentum() const;
@@ -202,6 +214,12 @@ class Robot {
   FootWrench footWrench(int foot) const;
   /// Total contact force on all foot bodies during the last step, world [N].
   Eigen::Vector3d totalFootForce() const;
+
+  /// Link index of the body frame of the first ODE body (in body order) that touched the
+  /// terrain during the last step and is not the body of a foot (RobotConfig::feet, with
+  /// the links merged into it by fixed joints), or -1 if only foot bodies did. Never throws,
+  /// never allocates.
+  int nonFootTerrainContact() const;
 
   /// Adds a force (world, [N]) at `point` in link `link`'s frame [m] for the next step.
   void addForce(int link, const Eigen::Vector3d& force, const Eigen::Vector3d& point);

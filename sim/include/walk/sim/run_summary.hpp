@@ -6,7 +6,15 @@
 /// was found, scenario.hpp), seed, status (completed | fell | diverged | controller_failed),
 /// fell, fall_time, message, duration (simulated, s), steps, time_step, control_rate,
 /// wall_time (s), real_time_factor, solver_messages, final_base_position, final_com,
-/// max_com_displacement (horizontal, m), max_base_tilt (rad), log.
+/// max_com_displacement (horizontal, m), max_base_tilt (rad), log, then the scores of
+/// RunResult (simulation.hpp): survived (completed, not fallen, nothing but the feet touched
+/// the terrain), non_foot_contact, non_foot_contact_time (s, -1 if none),
+/// non_foot_contact_body (link name, empty if none), torque_rms (N m), final_com_displacement
+/// (horizontal, m), base_tilt_rms (rad), initial_com ([x, y, z], m), total_mass (kg, of the
+/// simulated robot), settle_tolerance (m), initial_support_polygon (list of [x, y], m,
+/// counter-clockwise; the robot's terrain contacts after 50 steps) and disturbances (one
+/// {start, end, com_offset_at_end, max_com_offset, settle_time} per push, scenario order; s
+/// and m, -1 where undefined).
 
 #include <string>
 

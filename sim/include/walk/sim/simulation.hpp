@@ -12,7 +12,23 @@
 ///   4. World::step() (actuators evaluate the command, contacts, integration);
 ///   5. divergence check (non-finite or exploding body state: the run stops, status Diverged)
 ///      and fall check (base below fall_height_ratio of its initial height above the terrain,
-///      or tilted more than fall_tilt: status Fell, the run stops if stop_on_fall).
+///      or tilted more than fall_tilt, or, with fall_on_non_foot_contact, a robot body other
+///      than the feet touching the terrain: status Fell, the run stops if stop_on_fall);
+///   6. scoring from the ground truth after the step (RunResult; no allocation).
+///
+/// Scores (RunResult), over the N steps taken, with c_k the CoM after step k (c_0 initial),
+/// d_k = |(c_k - c_0)_xy| its horizontal displacement, theta_k the base tilt (angle of the
+/// base z axis from vertical) and tau_k the applied joint torques (n x 1):
+///   torque_rms = sqrt(sum_k |tau_k|^2 / (N n)),   base_tilt_rms = sqrt(sum_k theta_k^2 / N),
+///   max_com_displacement = max_k d_k,   final_com_displacement = d_N,
+///   per push i over its steps (b_i, e_i]: com_offset_at_end = d_{e_i},
+///   max_com_offset = max d_k, and settle_time = the time after the push's end from which on
+///   |(c_k - c_N)_xy| <= settle_tolerance for every k (-1 if the run did not complete or the
+///   push did not end before the run's end). The settle time reads a CoM trace sized at
+///   construction (one sample every max(1, ceil(N_total / kMaxComTrace)) steps, so the
+///   settle time has that resolution). initial_support_polygon is the convex hull (world
+///   x-y) of the robot's terrain contact points found in step 50 (empty if the run stopped
+///   earlier or nothing touched).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -21,6 +37,7 @@
 #include <string>
 #include <vector>
 
+#include "walk/core/contact/support_polygon.hpp"
 #include "walk/sim/controller.hpp"
 #include "walk/sim/csv_log.hpp"
 #include "walk/sim/push.hpp"
@@ -52,6 +69,31 @@ struct SimulationConfig {
   double fall_tilt = 1.0;
   /// Stop the run when the robot falls.
   bool stop_on_fall = true;
+  /// A robot body other than the feet' bodies touching the terrain counts as a fall
+  /// (floating base).
+  bool fall_on_non_foot_contact = true;
+  /// Scoring: the CoM has settled after a push once it stays within this horizontal distance
+  /// of the run's final CoM [m] (> 0).
+  double settle_tolerance = 0.005;
+};
+
+/// Most samples of the CoM trace behind the settle times (RunResult::disturbances).
+inline constexpr std::int64_t kMaxComTrace = std::int64_t{1} << 21;
+/// The step after which RunResult::initial_support_polygon is taken.
+inline constexpr std::int64_t kSupportPolygonStep = 50;
+
+/// Scores of one disturbance (a push), see the file comment.
+struct DisturbanceScore {
+  double start = 0.0;  ///< [s]
+  double end = 0.0;    ///< start + duration, at most the run's duration [s]
+  /// Horizontal CoM displacement from the initial CoM at the push's end [m] (-1 if the run
+  /// stopped before it).
+  double com_offset_at_end = -1.0;
+  /// Largest horizontal CoM displacement from the initial CoM during the push [m].
+  double max_com_offset = 0.0;
+  /// Time after the push's end until the horizontal CoM stays within settle_tolerance of the
+  /// run's final CoM [s]; -1 if the run stopped early or the push did not end before the run.
+  double settle_time = -1.0;
 };
 
 /// Throws walk::Error naming the field when a parameter is out of range.
@@ -78,6 +120,24 @@ struct RunResult {
   double max_com_displacement = 0.0;
   /// Largest tilt of the base z axis from vertical over the run [rad].
   double max_base_tilt = 0.0;
+
+  /// A robot body other than the feet touched the terrain (even if not counted as a fall),
+  /// first at this time [s] (-1 if never), the link owning that body's frame.
+  bool non_foot_contact = false;
+  double non_foot_contact_time = -1.0;
+  std::string non_foot_contact_body;
+  /// Completed, did not fall and nothing but the feet touched the terrain.
+  bool survived = false;
+  /// Scores from the ground truth (see the file comment).
+  double torque_rms = 0.0;              ///< [N m] (or N for prismatic joints)
+  double final_com_displacement = 0.0;  ///< horizontal, from the initial CoM [m]
+  double base_tilt_rms = 0.0;           ///< [rad]
+  std::vector<DisturbanceScore> disturbances;  ///< one per push, in scenario order
+  Eigen::Vector3d initial_com = Eigen::Vector3d::Zero();  ///< [m]
+  double total_mass = 0.0;  ///< of the simulated robot (with robot.mass_scale) [kg]
+  /// Convex hull of the robot's terrain contact points after kSupportPolygonStep steps,
+  /// counter-clockwise, world x-y [m].
+  std::vector<Eigen::Vector2d> initial_support_polygon;
 };
 
 /// Everything a run is made of.
@@ -137,6 +197,16 @@ class Simulation {
   Eigen::Vector3d initial_com_ = Eigen::Vector3d::Zero();
   RunResult result_;
   bool stopped_ = false;
+  // Scoring accumulators and buffers (sized at construction).
+  void score(const Eigen::Vector3d& com, double tilt);
+  void finishScores();
+  double torque_square_sum_ = 0.0, tilt_square_sum_ = 0.0;
+  std::int64_t scored_steps_ = 0;
+  std::vector<Eigen::Vector2d> com_trace_;  ///< horizontal CoM every trace_stride_ steps
+  std::int64_t trace_stride_ = 1;
+  std::vector<std::int64_t> score_end_;     ///< last step of each push's scoring window
+  SupportPolygon support_polygon_;
+  Eigen::Matrix2Xd support_points_;         ///< (2 x World::kMaxRecordedContacts)
   // Logging: sole frames (world) of the row being written; the first row, held back until the
   // first step has computed the contact forces.
   void readSoles(std::vector<Eigen::Isometry3d>& soles) const;

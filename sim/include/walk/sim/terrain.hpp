@@ -1,13 +1,39 @@
 #pragma once
 /// \file
-/// Ground geometry of a simulated world: flat plane, slope, stairs or seeded rough ground.
+/// Ground geometry of a simulated world: flat plane, slope, stairs, seeded rough ground, and
+/// the moving grounds: vertically oscillating platforms and a tilting plane.
 ///
-/// World frame z up. Every terrain is static (no ODE body); its collision geometry belongs to
-/// the World that builds it. terrainHeight() gives the analytic ground height under a point,
-/// the same surface the collision geometry represents.
+/// World frame z up. Plane, slope, stairs and rough ground are static (no ODE body). Platforms
+/// and the tilting plane are ODE kinematic bodies (dBodySetKinematic: infinite mass, moved by
+/// the World along a prescribed law, not by forces). Their collision geometry belongs to the
+/// World that builds it. World::terrainHeight() gives the analytic ground height under a point
+/// at the world's current time, the same surface the collision geometry represents.
+///
+/// Platforms (TerrainType::Platforms): box i, centred at (x_i, y_i) with edges (lx, ly, lz),
+/// has its top face at
+///     z_top,i(t) = height + a_i sin(2 pi f_i t + phi_i)
+/// (amplitude a_i [m], frequency f_i [Hz], phase phi_i [rad]; phi = 0 for both platforms is
+/// "in phase", 0 and pi "out of phase"). With phi_i = 0 or pi the tops start at `height`,
+/// where the robot's initial placement puts the soles. Outside the platforms the floor is the
+/// plane z = height - max_i lz (the bottom of the deepest platform).
+///
+/// Tilting plane (TerrainType::Tilting): the plane z = height rotated by theta(t) about the
+/// horizontal axis a = (cos psi, sin psi, 0) through (0, 0, height) (psi = tilt_axis), with
+/// the quintic ramp (zero rate and acceleration at both ends)
+///     u = clamp((t - tilt_start) / tilt_duration, 0, 1),
+///     theta(t) = tilt_angle (10 u^3 - 15 u^4 + 6 u^5).
+/// A point at distance d to the left of the axis (along e_z x a) rises by d sin theta. The
+/// surface is the top face of a square plate (side tilt_extent, thickness kTiltThickness).
+///
+/// The kinematic bodies are placed at the law's pose at the start of every step and given
+/// the mean velocity over the step, v_k = (p(t_{k+1}) - p(t_k)) / h (omega_k = a (theta_{k+1} -
+/// theta_k) / h), so that the contacts see the ground's velocity and the integrated pose is
+/// that of t_{k+1}.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace walk::sim {
 
@@ -17,7 +43,40 @@ enum class TerrainType {
   Slope,   ///< inclined plane through (0, 0, height), rising along `slope_direction`
   Stairs,  ///< plane z = height plus `stair_count` steps climbing along +x from `stair_start`
   Rough,   ///< plane z = height plus a grid of boxes with seeded random top heights
+  Platforms,  ///< boxes moving vertically as z = a sin(2 pi f t + phi), over a lower floor
+  Tilting,    ///< plane z = height tilting about a horizontal axis through the origin
 };
+
+/// One platform of TerrainType::Platforms (see the file comment).
+struct PlatformConfig {
+  /// Centre of the box in world x-y [m].
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  /// Edge lengths lx, ly, lz [m] (each in (0, kMaxTerrainSize]); the top is at the terrain
+  /// height (plus the motion).
+  Eigen::Vector3d size = Eigen::Vector3d(0.3, 0.15, 0.1);
+  /// Vertical motion z = amplitude sin(2 pi frequency t + phase): amplitude [m] (in [0, 1]),
+  /// frequency [Hz] (in [0, kMaxPlatformFrequency]), phase [rad] (within +-1e3).
+  double amplitude = 0.0;
+  double frequency = 0.0;
+  double phase = 0.0;
+};
+
+/// Most platforms a terrain may have.
+inline constexpr int kMaxPlatforms = 64;
+/// Largest platform frequency [Hz] and amplitude [m].
+inline constexpr double kMaxPlatformFrequency = 100.0;
+inline constexpr double kMaxPlatformAmplitude = 1.0;
+/// Thickness of the tilting plate [m].
+inline constexpr double kTiltThickness = 0.5;
+
+/// The default platforms: one under each sole of the shipped biped in its nominal stance
+/// (soles 0.19 x 0.095 m centred at y = -0.1 and +0.1), 0.3 x 0.15 x 0.1 m each, still.
+std::vector<PlatformConfig> defaultPlatforms();
+
+/// Top of platform `p` relative to the terrain height at time t [m]: a sin(2 pi f t + phi).
+double platformOffset(const PlatformConfig& p, double t);
+/// Tilt angle theta(t) of TerrainType::Tilting [rad] (file comment).
+double tiltAngleAt(double tilt_angle, double tilt_start, double tilt_duration, double t);
 
 /// Most stairs a terrain may have (each is one ODE box).
 inline constexpr int kMaxStairCount = 1000;
@@ -60,9 +119,23 @@ struct TerrainConfig {
   double rough_amplitude = 0.02;
   /// Rough: seed of the cell heights (std::mt19937_64).
   std::uint64_t rough_seed = 1;
+
+  /// Platforms: the boxes (1..kMaxPlatforms), by default defaultPlatforms().
+  std::vector<PlatformConfig> platforms = defaultPlatforms();
+
+  /// Tilting: heading psi of the horizontal tilt axis, from world +x about +z [rad].
+  double tilt_axis = 0.0;
+  /// Tilting: final tilt angle, |angle| < pi/2 [rad] (right-handed about the axis).
+  double tilt_angle = 0.0;
+  /// Tilting: time the ramp starts [s] (>= 0) and its duration [s] (> 0).
+  double tilt_start = 0.0;
+  double tilt_duration = 1.0;
+  /// Tilting: side of the square plate, centred on the axis point [m] (> 0).
+  double tilt_extent = 20.0;
 };
 
-/// Name of a terrain type as written in scenario files ("plane", "slope", "stairs", "rough").
+/// Name of a terrain type as written in scenario files ("plane", "slope", "stairs", "rough",
+/// "platforms", "tilting").
 std::string terrainTypeName(TerrainType type);
 /// Inverse of terrainTypeName(); throws walk::Error naming the valid names.
 TerrainType terrainTypeFromName(const std::string& name);

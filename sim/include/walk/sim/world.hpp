@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 
 #include "walk/sim/terrain.hpp"
@@ -111,6 +112,7 @@ struct ContactWrench {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< total contact force on the body [N]
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();  ///< about the body's CoM [N m]
   int contacts = 0;                                  ///< number of contact points
+  int terrain_contacts = 0;  ///< of which with the terrain (static or moving ground)
 };
 
 /// Pose and velocity of a rigid body's centre of mass, world coordinates.
@@ -145,8 +147,16 @@ class World {
   /// never throws.
   void step();
 
-  /// Analytic height of the terrain surface under (x, y) in world [m].
+  /// Analytic height of the terrain surface under (x, y) in world [m], at the current time()
+  /// for the moving grounds (platforms, tilting plane; terrain.hpp).
   double terrainHeight(double x, double y) const;
+
+  /// Most contact points robotTerrainContacts() keeps per step.
+  static constexpr int kMaxRecordedContacts = 1024;
+  /// World positions [m] of the contact points between robot geometry and the terrain that
+  /// the last step's collision detection found (at the start of that step), at most
+  /// kMaxRecordedContacts. Empty before the first step.
+  std::span<const Eigen::Vector3d> robotTerrainContacts() const;
 
   /// Adds a free box (mass [kg], edge lengths [m]) with its centre at `pose`; returns its id.
   int addBox(double mass, const Eigen::Vector3d& size, const Eigen::Isometry3d& pose);
