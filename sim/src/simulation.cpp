@@ -333,8 +333,13 @@ void Simulation::score(const Eigen::Vector3d& com, double tilt) {
   if (k == kSupportPolygonStep) {
     const std::span<const Eigen::Vector3d> points = world_->robotTerrainContacts();
     const Eigen::Index n = static_cast<Eigen::Index>(points.size());
+    // Rounded to 0.1 um: the corners along one sole edge then share their coordinate exactly
+    // (ODE gives them round-off apart, and SupportPolygon's monotone chain, which starts from
+    // the lexicographically first point, would keep a corner 1e-17 m left of its edge).
+    constexpr double kQuantum = 1e-7;
     for (Eigen::Index j = 0; j < n; ++j) {
-      support_points_.col(j) = points[static_cast<std::size_t>(j)].head<2>();
+      support_points_.col(j) =
+          (points[static_cast<std::size_t>(j)].head<2>() / kQuantum).array().round() * kQuantum;
     }
     if (support_polygon_.compute(support_points_.leftCols(n), 1e-9)) {
       for (int i = 0; i < support_polygon_.size(); ++i) {
