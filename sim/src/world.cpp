@@ -162,6 +162,15 @@ World::World(const WorldConfig& config) : impl_(std::make_unique<Impl>()) {
   dWorldSetContactSurfaceLayer(m.world, 0.0);
   dWorldSetContactMaxCorrectingVel(m.world, dInfinity);
   dWorldSetAutoDisableFlag(m.world, 0);
+  // Step memory: ODE grows its arena (a malloc inside dWorldStep) whenever a step has more
+  // constraint rows than any before, e.g. when a falling robot's knees and pelvis add contacts.
+  // A reserve of 4 MiB (the exact solver's m x m LCP matrix for m = 700 rows) and twice the
+  // need on growth keeps such steps allocation-free.
+  dWorldStepReserveInfo reserve{};
+  reserve.struct_size = sizeof(reserve);
+  reserve.reserve_factor = 2.0f;
+  reserve.reserve_minimum = 4U << 20;
+  dWorldSetStepMemoryReservationPolicy(m.world, &reserve);
   m.dynamic_space = dSimpleSpaceCreate(nullptr);
   m.terrain_space = dHashSpaceCreate(nullptr);
   m.contact_group = dJointGroupCreate(0);

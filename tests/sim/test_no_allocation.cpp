@@ -46,4 +46,51 @@ TEST(NoAllocation, SimulationStepAllocatesNothingAfterWarmUp) {
   }
 }
 
+// The scoring (torque and tilt sums, CoM trace, push offsets, the support polygon of step 50),
+// the moving ground and the non-foot contact check allocate nothing either: a biped on
+// oscillating platforms, pushed, counted over steps 20..600 (step 50 inside), and a collapsing
+// biped (passive, the fall not stopping the run) counted while its knees and pelvis hit the
+// ground (ODE's step arena would grow for the extra contact rows without the World's reserve).
+TEST(NoAllocation, ScoringMovingGroundAndNonFootContactAllocateNothing) {
+  {
+    walk::sim::SimulationSetup s;
+    s.robot = walk::sim::test::standingRobot(true);
+    s.world.terrain.type = walk::sim::TerrainType::Platforms;
+    for (auto& p : s.world.terrain.platforms) {
+      p.amplitude = 0.002;
+      p.frequency = 2.0;
+    }
+    s.world.terrain.platforms[1].phase = M_PI;
+    s.run.duration = 1.0;
+    walk::sim::Push push;
+    push.magnitude = 20;
+    push.start = 0.2;
+    push.duration = 0.1;
+    s.pushes = {push};
+    walk::sim::Simulation sim(s, std::make_unique<walk::sim::HoldController>());
+    for (int k = 0; k < 20; ++k) ASSERT_TRUE(sim.step());
+    {
+      walk::test::AllocationCounter counter;
+      for (int k = 20; k < 600; ++k) sim.step();
+      EXPECT_EQ(counter.count(), 0) << "platforms";
+    }
+    EXPECT_FALSE(sim.result().initial_support_polygon.empty());
+  }
+  {
+    walk::sim::SimulationSetup s;
+    s.robot = walk::sim::test::standingRobot(true);
+    s.run.duration = 2.0;
+    s.run.stop_on_fall = false;
+    walk::sim::Simulation sim(s, std::make_unique<walk::sim::PassiveController>());
+    for (int k = 0; k < 20; ++k) ASSERT_TRUE(sim.step());
+    {
+      walk::test::AllocationCounter counter;
+      while (sim.step()) {
+      }
+      EXPECT_EQ(counter.count(), 0) << "collapse";
+    }
+    EXPECT_TRUE(sim.result().non_foot_contact);
+  }
+}
+
 }  // namespace
