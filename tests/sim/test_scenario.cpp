@@ -57,7 +57,8 @@ std::string runLogged(const std::string& file, const std::vector<std::string>& o
 
 TEST(Scenario, ShippedScenariosLoad) {
   for (const char* name :
-       {"biped_stand_hold.yaml", "quadruped_stand_hold.yaml", "biped_push_hold.yaml"}) {
+       {"biped_stand_hold.yaml", "quadruped_stand_hold.yaml", "biped_push_hold.yaml",
+        "biped_platforms_hold.yaml", "biped_heavy_trunk_hold.yaml"}) {
     auto s = walk::sim::loadScenario(scenarioPath(name), ControllerRegistry::withBuiltins(),
                                      &shippedPosture);
     EXPECT_EQ(s.controller_type, "hold") << name;
@@ -73,6 +74,15 @@ TEST(Scenario, ShippedScenariosLoad) {
     EXPECT_EQ(again.setup.pushes.size(), s.setup.pushes.size());
     EXPECT_EQ(again.setup.run.duration, s.setup.run.duration);
   }
+  auto platforms = walk::sim::loadScenario(scenarioPath("biped_platforms_hold.yaml"),
+                                           ControllerRegistry::withBuiltins(), &shippedPosture);
+  ASSERT_EQ(platforms.setup.world.terrain.platforms.size(), 2u);
+  EXPECT_EQ(platforms.setup.world.terrain.platforms[0].amplitude, 0.002);
+  EXPECT_EQ(platforms.setup.world.terrain.platforms[1].frequency, 2.0);
+  EXPECT_NEAR(platforms.setup.world.terrain.platforms[1].phase, M_PI, 1e-15);
+  auto heavy = walk::sim::loadScenario(scenarioPath("biped_heavy_trunk_hold.yaml"),
+                                       ControllerRegistry::withBuiltins(), &shippedPosture);
+  EXPECT_EQ(heavy.setup.robot.mass_scale.at("pelvis"), 1.2);
   auto push = walk::sim::loadScenario(scenarioPath("biped_push_hold.yaml"),
                                       ControllerRegistry::withBuiltins(), &shippedPosture);
   ASSERT_EQ(push.setup.pushes.size(), 1u);
