@@ -15,17 +15,34 @@
 ///     base_linear_velocity: [0, 0, 0] # optional [m/s], world
 ///     base_angular_velocity: [0, 0, 0]
 ///     joints: {r_knee: 0.8}           # optional: map by name (over the posture) or a full list
-///     feet: [r_sole, l_sole]          # foot force/torque sensors (link names)
+///     feet: [r_sole, l_sole]          # foot force/torque sensors (link names); their bodies
+///                                     # (with the links fixed to them) are the feet
 ///     actuation: servo                # servo | torque
+///     mass_scale: {pelvis: 1.2}       # optional model error: link -> factor in (0, 100] on
+///                                     # its mass and rotational inertia, simulated robot only
+///                                     # (the controller's URDF is unchanged)
 ///   world: {time_step: 0.001, gravity: [0, 0, -9.81], method: dantzig, iterations: 8,
 ///           sor: 1.3, warm_start: 0, joint_erp: 0.2, joint_cfm: 1e-10,
 ///           contact: {stiffness: 5e5, damping: 2e3, friction: 0.8, max_contacts: 4}}
 ///   terrain: {type: plane, height: 0}  # + slope_angle, slope_direction | stair_* | rough_*
+///     # type: platforms (kinematic boxes moving as z = amplitude sin(2 pi frequency t + phase),
+///     #   tops at `height` for phase 0 or pi, floor at height - max lz; default: one 0.3 x 0.15
+///     #   x 0.1 m platform under each sole of the nominal biped, at y = -0.1 and +0.1, still):
+///     #   platforms: [{position: [0, -0.1], size: [0.3, 0.15, 0.1], amplitude: 0.002,
+///     #                frequency: 2, phase: 0}, {position: [0, 0.1], ..., phase: 3.14159}]
+///     #   (position [m] required; size [m] > 0; amplitude [m] in [0, 1]; frequency [Hz] in
+///     #   [0, 100]; phase [rad]; 1..64 platforms)
+///     # type: tilting (kinematic plate, the plane z = height turned about the horizontal axis
+///     #   of heading tilt_axis through (0, 0, height) by a quintic ramp to tilt_angle):
+///     #   tilt_axis: 0 [rad], tilt_angle: 0 [rad, |.| < pi/2], tilt_start: 0 [s],
+///     #   tilt_duration: 1 [s, > 0], tilt_extent: 20 [m, side of the plate]
 ///   sensors: {imu: {link: imu, position: [0, 0, 0], rpy: [0, 0, 0], gyro_noise: 0,
 ///                   gyro_bias: 0, accel_noise: 0, accel_bias: 0}}
 ///   controller: {type: hold, rate: 1000, config: {kp: 300, kd: 10}}
 ///   log: {rate: 1000, digits: 9}  # digits: significant digits of the CSV numbers, 0 = exact
-///   fall: {height_ratio: 0.5, tilt: 1.0, stop: true}
+///   fall: {height_ratio: 0.5, tilt: 1.0, stop: true,
+///          non_foot_contact: true}   # a body other than the feet touching the ground falls
+///   scoring: {settle_tolerance: 0.005}  # [m] CoM settled after a push (RunResult)
 ///   divergence: {max_position: 1000, max_velocity: 100, max_angular_velocity: 1000}
 ///   disturbances:
 ///     - {type: push, link: pelvis, point: [0, 0, 0], direction: [1, 0, 0], magnitude: 60,
