@@ -333,6 +333,9 @@ TEST(Scenario, PushLongerThanTheRunActsToTheEnd) {
                        "disturbances: [{type: push, direction: [1, 0, 0], magnitude: 20, "
                        "start: 0.05, duration: " + push_duration + "}]\n";
     yaml.replace(yaml.find("duration: 1.0"), 13, "duration: 0.2");
+    // All four feet: a lower leg on the ground that is not a configured foot would end the run
+    // as a fall (fall.non_foot_contact).
+    yaml.replace(yaml.find("feet: [FR_foot]"), 15, "feet: [FR_foot, FL_foot, HR_foot, HL_foot]");
     auto scenario = walk::sim::parseScenario(yaml, "push.yaml", WALK_SOURCE_DIR,
                                              ControllerRegistry::withBuiltins(), &shippedPosture);
     walk::sim::Simulation sim(scenario.setup, std::move(scenario.controller));
