@@ -3,13 +3,22 @@
 //
 //   walk-sim run SCENARIO.yaml [--seed N] [--out DIR] [--set key.path=value]...
 //                              [--dump-scenario] [--no-log]
-//   walk-sim compare ...       (not implemented yet: no balance strategies to compare)
+//   walk-sim compare EXPERIMENTS.yaml [--jobs N] [--out DIR] [--seeds 1,2,3] [--list]
 //
-// Exit status (cli_program.hpp): 0 when the run completed or the robot fell (see the summary),
-// 1 for scenario or output errors, 2 for command-line errors, 3 when the simulation diverged or
-// the controller failed.
+// compare runs the strategy x experiment x seed matrix of an experiments file
+// (walk/runner/experiments.hpp), each run as its own `walk-sim run` process (this program,
+// /proc/self/exe) printed as its command line on stderr, with bisection searches for the
+// largest survived push; it writes <out>/comparison.csv, comparison.json, comparison.md and
+// commands.sh and prints the Markdown table (rows experiments, columns strategies).
+//
+// Exit status (cli_program.hpp): run: 0 when the run completed or the robot fell (see the
+// summary), 1 for scenario or output errors, 2 for command-line errors, 3 when the simulation
+// diverged or the controller failed. compare: 0 when every run gave a result (whatever it is),
+// 1 for a bad experiments file, a strategy that does not apply to a scenario, or a run that
+// failed with exit 1 or 2 or a signal, 2 for command-line errors.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -22,7 +31,11 @@
 #include "cli_program.hpp"
 #include "walk/core/error.hpp"
 #include "walk/models/robots.hpp"
+#include "walk/runner/comparison.hpp"
+#include "walk/runner/comparison_table.hpp"
 #include "walk/runner/controllers.hpp"
+#include "walk/runner/experiments.hpp"
+#include "walk/runner/run_plan.hpp"
 #include "walk/sim/csv_log.hpp"
 #include "walk/sim/run_summary.hpp"
 #include "walk/sim/scenario.hpp"
@@ -124,6 +137,99 @@ int run(const RunOptions& options) {
   return walk::cli::kExitOk;
 }
 
+/// The options of `walk-sim compare`.
+struct CompareOptions {
+  std::string experiments;
+  std::string out_dir = ".";
+  int jobs = 0;  // 0: one per core
+  std::vector<unsigned long long> seeds;
+  bool list = false;
+};
+
+// The command lines of the runs and a bar "[####....] 12/40 runs" on stderr; the bar only on a
+// terminal, redrawn under each command line.
+class CompareProgress {
+ public:
+  CompareProgress() : tty_(isatty(STDERR_FILENO) == 1) {}
+  void started(const walk::runner::RunCommand& c) {
+    if (tty_ && shown_) std::fprintf(stderr, "\r\033[K");
+    std::fprintf(stderr, "%s\n", c.shellLine().c_str());
+    draw();
+  }
+  void progress(int done, int total) {
+    done_ = done;
+    total_ = total;
+    draw();
+  }
+  ~CompareProgress() {
+    if (shown_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  void draw() {
+    if (!tty_ || total_ <= 0) return;
+    shown_ = true;
+    const int width = 40;
+    const int filled = std::clamp(done_ * width / total_, 0, width);
+    std::fprintf(stderr, "\r[%s%s] %d/%d runs",
+                 std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(width - filled), '.').c_str(), done_, total_);
+    std::fflush(stderr);
+  }
+  bool tty_;
+  bool shown_ = false;
+  int done_ = 0, total_ = 0;
+};
+
+void writeText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  out.close();
+  if (!out) throw walk::Error("cannot write '" + path.string() + "'");
+}
+
+int compare(const CompareOptions& options) {
+  walk::runner::ExperimentsFile file = walk::runner::loadExperiments(options.experiments);
+  std::error_code ec;
+  const fs::path program = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw walk::Error("cannot find this program (/proc/self/exe): " + ec.message());
+  walk::runner::PlanOptions plan_options;
+  plan_options.program = program.string();
+  plan_options.out_dir = options.out_dir;
+  plan_options.seeds = options.seeds;
+  plan_options.postures = &shippedPosture;
+  const walk::runner::RunPlan plan(std::move(file), plan_options);
+  if (options.list) {
+    std::cout << plan.listing();
+    return walk::cli::kExitOk;
+  }
+  int jobs = options.jobs;
+  if (jobs <= 0) jobs = std::max(1, static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
+  const fs::path out(plan.outDir());
+  fs::create_directories(out);
+  std::string commands = "# walk-sim compare " + plan.file().path + ": the runs in the order run\n";
+  std::vector<walk::runner::ResultRow> rows;
+  {
+    CompareProgress bar;
+    walk::runner::ComparisonProgress callbacks;
+    callbacks.started = [&](const walk::runner::RunCommand& c) {
+      commands += c.shellLine() + "\n";
+      bar.started(c);
+    };
+    callbacks.progress = [&](int done, int total) { bar.progress(done, total); };
+    rows = walk::runner::runComparison(plan, jobs, callbacks);
+  }
+  const std::string table = walk::runner::markdownTable(rows, plan.file(), plan.seeds());
+  writeText(out / "comparison.csv", walk::runner::csvTable(rows));
+  writeText(out / "comparison.json", walk::runner::jsonResults(rows, plan.file(), plan.seeds()));
+  writeText(out / "comparison.md", table);
+  writeText(out / "commands.sh", commands);
+  std::fprintf(stderr, "walk-sim compare: %zu results in %s (comparison.csv, comparison.json, "
+               "comparison.md, commands.sh)\n", rows.size(), out.string().c_str());
+  std::cout << table;
+  return walk::cli::kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -154,9 +260,27 @@ int main(int argc, char** argv) {
                     "print the scenario actually used (all defaults) and exit");
   run_cmd->add_flag("--no-log", options.no_log, "write the JSON summary only");
 
+  CompareOptions compare_options;
   CLI::App* compare_cmd = app.add_subcommand(
-      "compare", "compare balance strategies over scenarios and seeds (not implemented yet)");
-  compare_cmd->allow_extras();
+      "compare", "run the strategy x experiment x seed matrix of an experiments file, one process "
+                 "per run; CSV, JSON and a Markdown table");
+  compare_cmd
+      ->add_option("EXPERIMENTS.yaml", compare_options.experiments,
+                   "experiments file (walk/runner/experiments.hpp, sim/README.md)")
+      ->required();
+  compare_cmd->add_option("--jobs", compare_options.jobs, "runs at a time (default: one per core)")
+      ->type_name("N")
+      ->check(walk::cli::wholeNumber(1, 4096, "a whole number from 1 to 4096"));
+  compare_cmd->add_option("--out", compare_options.out_dir,
+                          "output folder: comparison.csv/.json/.md, commands.sh, runs/<id>/ "
+                          "(default: .)")
+      ->type_name("DIR");
+  std::string seeds_text;
+  auto* seeds_opt = compare_cmd->add_option("--seeds", seeds_text,
+                                            "seeds to run instead of the file's, e.g. 1,2,3")
+                        ->type_name("LIST");
+  compare_cmd->add_flag("--list", compare_options.list,
+                        "print every run's command line (a shell script) and exit");
 
   if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "run" &&
       std::string(argv[1]) != "compare") {
@@ -165,10 +289,19 @@ int main(int argc, char** argv) {
   }
   if (const auto exit = walk::cli::parse(app, argc, argv)) return *exit;
   if (compare_cmd->parsed()) {
-    std::fprintf(stderr,
-                 "walk-sim compare: not implemented yet: no balance strategies are registered to "
-                 "compare; run each scenario with 'walk-sim run'\n");
-    return walk::cli::kExitInput;
+    if (seeds_opt->count() > 0) {
+      try {
+        compare_options.seeds = walk::runner::parseSeedList(seeds_text);
+      } catch (const walk::Error& e) {
+        return walk::cli::usageError(*compare_cmd, e.what());
+      }
+    }
+    try {
+      return compare(compare_options);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "walk-sim compare: %s\n", e.what());
+      return walk::cli::kExitInput;
+    }
   }
   if (seed_opt->count() > 0) options.seed = seed;
   for (const std::string& s : options.overrides) {
