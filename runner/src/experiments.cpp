@@ -1,5 +1,6 @@
 #include "walk/runner/experiments.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <regex>
@@ -16,6 +17,12 @@ namespace fs = std::filesystem;
 
 // More probes than this per search is a typo in low, high or tolerance.
 constexpr double kMaxBisectionRatio = 1 << 20;
+
+std::string shortest(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
 
 bool plainKey(const std::string& key) {
   if (key.empty()) return false;
@@ -100,12 +107,12 @@ void loadSearch(const ConfigNode& n, Search& s) {
   n.required("high", s.high);
   n.required("tolerance", s.tolerance, NumberCheck::positive());
   if (!(s.high > s.low)) {
-    n.fail("high", "expected high > low, got low " + std::to_string(s.low) + ", high " +
-                       std::to_string(s.high));
+    n.fail("high", "expected high > low, got low " + shortest(s.low) + ", high " +
+                       shortest(s.high));
   }
   if (!(s.tolerance < s.high - s.low)) {
     n.fail("tolerance", "expected a tolerance smaller than high - low = " +
-                            std::to_string(s.high - s.low));
+                            shortest(s.high - s.low));
   }
   if ((s.high - s.low) / s.tolerance > kMaxBisectionRatio) {
     n.fail("tolerance", "expected (high - low) / tolerance at most 2^20 (about 22 probes)");
