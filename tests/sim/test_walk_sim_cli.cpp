@@ -141,9 +141,11 @@ TEST(WalkSimCli, HelpVersionAndUsageErrors) {
   EXPECT_EQ(shell(kProgram.string() + " run " + scenario + " --out", out), 2) << out;
   EXPECT_EQ(shell(kProgram.string() + " run " + scenario + " --set duration", out), 2) << out;
   EXPECT_NE(out.find("key.path=value"), std::string::npos) << out;
-  // No comparison exists yet: compare says so and fails.
-  EXPECT_NE(shell(kProgram.string() + " compare " + scenario, out), 0);
-  EXPECT_NE(out.find("not implemented yet"), std::string::npos) << out;
+  // compare takes an experiments file: a scenario is not one (tests/runner/test_compare_cli.cpp
+  // runs a comparison).
+  EXPECT_EQ(shell(kProgram.string() + " compare " + scenario, out), 1) << out;
+  EXPECT_NE(out.find("missing required key 'seeds'"), std::string::npos) << out;
+  EXPECT_EQ(shell(kProgram.string() + " compare", out), 2) << out;
 }
 
 // --opt=value is --opt value: the same summary (but the wall time) and the same log.
