@@ -140,8 +140,8 @@ void loadExperiment(const ConfigNode& n, const std::string& directory, Experimen
   std::error_code ec;
   const fs::path p = fs::absolute(fs::path(directory) / value, ec).lexically_normal();
   if (value.empty() || !fs::is_regular_file(p, ec)) {
-    scenario.fail("scenario file '" + value + "' not found (looked at " + p.string() +
-                  ", relative to the experiments file)");
+    scenario.fail("scenario file '" + value + "' not found or not a regular file (looked at " +
+                  p.string() + ", relative to the experiments file)");
   }
   e.scenario = p.string();
   if (auto s = n.optionalChild("set")) e.set = loadOverrides(*s);
