@@ -58,6 +58,19 @@ double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
 }  // namespace
 
+FootstepPlan alignPlan(const FootstepPlan& plan, const Eigen::Isometry3d& right,
+                       const Eigen::Isometry3d& left, double com_height) {
+  const Eigen::Vector2d plan_mid = 0.5 * (plan.initial_right.position + plan.initial_left.position);
+  const double plan_yaw = 0.5 * (plan.initial_right.yaw + plan.initial_left.yaw);
+  const Eigen::Vector2d robot_mid = 0.5 * (right.translation().head<2>() + left.translation().head<2>());
+  const double robot_yaw = 0.5 * (yawOf(right.linear()) + yawOf(left.linear()));
+  const double angle = robot_yaw - plan_yaw;
+  const Eigen::Vector2d offset = robot_mid - Eigen::Rotation2Dd(angle) * plan_mid;
+  FootstepPlan moved = transformed(plan, offset, angle);
+  moved.com_height = com_height;
+  return moved;
+}
+
 WalkingController::WalkingController(const WalkingConfig& config) : config_(config) {}
 WalkingController::~WalkingController() = default;
 
@@ -95,15 +108,8 @@ void WalkingController::reset(const sim::ControllerContext& context,
   if (config_.steps > 0 && static_cast<std::size_t>(config_.steps) < plan.steps.size()) {
     plan.steps.resize(static_cast<std::size_t>(config_.steps));
   }
-  plan.com_height = com_height;
-  const Eigen::Vector2d plan_mid = 0.5 * (plan.initial_right.position + plan.initial_left.position);
-  const double plan_yaw = 0.5 * (plan.initial_right.yaw + plan.initial_left.yaw);
-  const Eigen::Vector2d robot_mid =
-      0.5 * (s.soles[0].translation().head<2>() + s.soles[1].translation().head<2>());
-  const double robot_yaw = 0.5 * (yawOf(s.soles[0].linear()) + yawOf(s.soles[1].linear()));
-  const double angle = robot_yaw - plan_yaw;
-  const Eigen::Vector2d offset = robot_mid - Eigen::Rotation2Dd(angle) * plan_mid;
-  plan_ = transformed(plan, offset, angle);
+  loaded_plan_ = plan;
+  plan_ = alignPlan(plan, s.soles[0], s.soles[1], com_height);
   try {
     generator_ = makePatternGenerator(config_.generator, plan_);
     schedule_ = std::make_unique<StepSchedule>(plan_);

@@ -53,6 +53,12 @@
 
 namespace walk::runner {
 
+/// The plan moved onto a robot's feet: its initial feet's midpoint and mean heading onto those
+/// of the soles `right`, `left` (world poses; walk::transformed), and its CoM height set to
+/// com_height. Used by the controller (estimated soles) and by scoring (true soles).
+FootstepPlan alignPlan(const FootstepPlan& plan, const Eigen::Isometry3d& right,
+                       const Eigen::Isometry3d& left, double com_height);
+
 /// Configuration of the `walking` controller (scenario key controller.config).
 struct WalkingConfig {
   /// Footstep plan file (key plan): absolute, or relative to the scenario's folder, then to
@@ -97,7 +103,8 @@ class WalkingController final : public sim::Controller {
   const Eigen::VectorXd& references() const override { return references_; }
   std::string failureMessage() const override { return failure_; }
 
-  /// The plan as walked (moved onto the robot), and its pattern.
+  /// The plan as loaded (before alignPlan) and as walked (moved onto the estimated feet).
+  const FootstepPlan& loadedPlan() const { return loaded_plan_; }
   const FootstepPlan& plan() const { return plan_; }
   const PatternGenerator& generator() const { return *generator_; }
   const StateObserver& observer() const { return *observer_; }
@@ -108,7 +115,7 @@ class WalkingController final : public sim::Controller {
   void sampleReference(double t);
 
   WalkingConfig config_;
-  FootstepPlan plan_;
+  FootstepPlan loaded_plan_, plan_;
   std::unique_ptr<RobotModel> model_;
   std::unique_ptr<PatternGenerator> generator_;
   std::unique_ptr<StepSchedule> schedule_;

@@ -1,0 +1,57 @@
+#pragma once
+/// \file
+/// Scores a walk from the simulator's ground truth against its footstep plan: the plan is
+/// anchored on the robot's true initial soles (alignPlan, walking_controller.hpp) and each
+/// footprint is measured where the foot truly stands `settle` seconds after its planned landing
+/// (the end of its swing phase, step_schedule.hpp):
+///   landing error = |p_true - p_plan| (horizontal) and |yaw_true - yaw_plan| (wrapped),
+///   final CoM error = |c_true(T) - m| (horizontal), m the midpoint of the plan's final feet.
+/// For tests and run summaries; never given to a controller.
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "walk/planners/footstep_plan.hpp"
+#include "walk/planners/step_schedule.hpp"
+
+namespace walk::runner {
+
+struct FootprintError {
+  int step = 0;            ///< plan step index
+  int foot = 0;            ///< 0 right, 1 left
+  double time = 0.0;       ///< when it was measured [s]
+  double position = 0.0;   ///< horizontal landing error [m]
+  double yaw = 0.0;        ///< |yaw error| [rad]
+};
+
+class WalkingScore {
+ public:
+  /// `plan` as loaded; right/left the true initial sole poses; com_height any positive value
+  /// (the schedule does not depend on it); settle [s] after each landing.
+  WalkingScore(const FootstepPlan& plan, const Eigen::Isometry3d& right,
+               const Eigen::Isometry3d& left, double settle = 0.1);
+  /// Call every step with the time since the walk started and the true sole poses.
+  void observe(double t, const Eigen::Isometry3d& right, const Eigen::Isometry3d& left);
+  /// The footprints measured so far (in landing order).
+  const std::vector<FootprintError>& footprints() const { return footprints_; }
+  /// Largest landing errors over the footprints measured so far.
+  double maxPositionError() const;
+  double maxYawError() const;
+  /// Steps of the plan, and how many were measured.
+  int plannedSteps() const { return static_cast<int>(plan_.steps.size()); }
+  /// |c_xy - midpoint of the plan's final feet| [m].
+  double finalComError(const Eigen::Vector3d& com) const;
+  const FootstepPlan& plan() const { return plan_; }
+
+ private:
+  FootstepPlan plan_;
+  StepSchedule schedule_;
+  double settle_;
+  std::vector<double> measure_at_;  ///< per plan step
+  std::vector<FootprintError> footprints_;
+  std::size_t next_ = 0;
+};
+
+}  // namespace walk::runner

@@ -1,0 +1,55 @@
+#include "walk/runner/walking_score.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "walk/runner/walking_controller.hpp"
+
+namespace walk::runner {
+
+WalkingScore::WalkingScore(const FootstepPlan& plan, const Eigen::Isometry3d& right,
+                           const Eigen::Isometry3d& left, double settle)
+    : plan_(alignPlan(plan, right, left, plan.com_height)), schedule_(plan_), settle_(settle) {
+  measure_at_.assign(plan_.steps.size(), -1.0);
+  for (const SchedulePhase& phase : schedule_.phases()) {
+    if (phase.swing >= 0 && phase.step >= 0) {
+      measure_at_[static_cast<std::size_t>(phase.step)] = phase.start + phase.duration + settle_;
+    }
+  }
+}
+
+void WalkingScore::observe(double t, const Eigen::Isometry3d& right, const Eigen::Isometry3d& left) {
+  while (next_ < measure_at_.size() && t >= measure_at_[next_]) {
+    const Footstep& step = plan_.steps[next_];
+    const int foot = step.foot == Foot::Right ? 0 : 1;
+    const Eigen::Isometry3d& pose = foot == 0 ? right : left;
+    FootprintError e;
+    e.step = static_cast<int>(next_);
+    e.foot = foot;
+    e.time = t;
+    e.position = (pose.translation().head<2>() - step.position).norm();
+    const double yaw = std::atan2(pose.linear()(1, 0), pose.linear()(0, 0));
+    e.yaw = std::abs(std::remainder(yaw - step.yaw, 2.0 * M_PI));
+    footprints_.push_back(e);
+    ++next_;
+  }
+}
+
+double WalkingScore::maxPositionError() const {
+  double m = 0.0;
+  for (const auto& f : footprints_) m = std::max(m, f.position);
+  return m;
+}
+
+double WalkingScore::maxYawError() const {
+  double m = 0.0;
+  for (const auto& f : footprints_) m = std::max(m, f.yaw);
+  return m;
+}
+
+double WalkingScore::finalComError(const Eigen::Vector3d& com) const {
+  const Eigen::Vector2d mid = 0.5 * (schedule_.finalFoot(0).position + schedule_.finalFoot(1).position);
+  return (com.head<2>() - mid).norm();
+}
+
+}  // namespace walk::runner

@@ -1,0 +1,115 @@
+// The `walking` controller on the shipped biped in ODE, scored from the simulator's ground truth
+// against the footstep plan anchored on the robot's true initial soles (walking_score.hpp):
+// 4 steps of 0.2 m with each pattern generator, every footprint within 1 cm and 2 degrees of the
+// plan and the final CoM within 2 cm of the final feet's midpoint (issue 12's flat-ground goals);
+// update() allocates nothing; a NaN sensor value fails safely; a bad plan is an error naming it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "sim/sim_test_support.hpp"
+#include "support/allocation_counter.hpp"
+#include "walk/core/error.hpp"
+#include "walk/runner/controllers.hpp"
+#include "walk/runner/walking_controller.hpp"
+#include "walk/runner/walking_score.hpp"
+#include "walk/sim/scenario.hpp"
+#include "walk/sim/simulation.hpp"
+
+namespace walk::runner {
+namespace {
+
+const std::string kScenario = std::string(WALK_SOURCE_DIR) + "/sim/scenarios/biped_walk.yaml";
+
+// 4 steps: 1.6 s initial double support, 4 x (0.8 + 0.2) s, 2 s final double support.
+constexpr double kFourStepDuration = 1.6 + 4 * 1.0 + 2.0;
+
+sim::Scenario scenario(std::vector<std::string> overrides) {
+  return sim::loadScenario(kScenario, controllerRegistry(), &sim::test::shippedPosture, overrides);
+}
+
+class EveryGenerator : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryGenerator, WalksFourStepsOntoThePlan) {
+  sim::Scenario sc = scenario({"controller.config.steps=4", "controller.config.generator=" + GetParam(),
+                               "duration=" + std::to_string(kFourStepDuration), "log.rate=100"});
+  sim::Simulation sim(sc.setup, std::move(sc.controller));
+  const int right = sim.robot().linkIndex("r_sole"), left = sim.robot().linkIndex("l_sole");
+  const auto& walker = dynamic_cast<const WalkingController&>(sim.controller());
+  WalkingScore score(walker.loadedPlan(), sim.robot().linkPose(right), sim.robot().linkPose(left));
+  const double t0 = sim.sensors().time;
+  while (sim.step()) {
+    score.observe(sim.world().time() - t0, sim.robot().linkPose(right), sim.robot().linkPose(left));
+  }
+  const sim::RunResult& r = sim.result();
+  ASSERT_EQ(r.status, sim::RunStatus::Completed) << r.message;
+  EXPECT_FALSE(r.fell);
+  ASSERT_EQ(score.footprints().size(), 4u);
+  for (const FootprintError& f : score.footprints()) {
+    std::printf("%s step %d (%s): landing error %.2f mm, yaw %.3f deg\n", GetParam().c_str(),
+                f.step, f.foot == 0 ? "right" : "left", 1e3 * f.position, f.yaw * 180.0 / M_PI);
+    EXPECT_LT(f.position, 0.01) << "step " << f.step;
+    EXPECT_LT(f.yaw, 2.0 * M_PI / 180.0) << "step " << f.step;
+  }
+  const Eigen::Vector3d com = sim.groundTruth().com;  // the run's last step
+  const double com_error = score.finalComError(com);
+  std::printf("%s: final CoM %.2f mm from the final feet's midpoint\n", GetParam().c_str(),
+              1e3 * com_error);
+  EXPECT_LT(com_error, 0.02);
+  // It walked: the CoM travelled about the plan's 0.7 m (4 steps of 0.2 m, feet ending 0.2 m
+  // apart along x: midpoint at 0.7 m).
+  EXPECT_GT(com.x(), 0.6);
+}
+
+INSTANTIATE_TEST_SUITE_P(Biped, EveryGenerator, ::testing::Values("preview", "dcm"));
+
+TEST(Walking, UpdateAllocatesNothingWhileWalking) {
+  sim::Scenario sc = scenario({"controller.config.steps=4", "duration=4"});
+  sim::Simulation sim(sc.setup, std::move(sc.controller));
+  // Into the first single support (1.6 s initial double support, then the right foot swings).
+  while (sim.sensors().time < 2.0) ASSERT_TRUE(sim.step());
+  long allocations = 0;
+  {
+    walk::test::AllocationCounter counter;
+    for (int i = 0; i < 300; ++i) ASSERT_TRUE(sim.step());
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
+}
+
+TEST(Walking, NonFiniteSensorValueFailsWithTheLastCommand) {
+  sim::Scenario sc = scenario({"controller.config.steps=4", "duration=4"});
+  sim::Simulation sim(sc.setup, std::move(sc.controller));
+  while (sim.sensors().time < 2.0) ASSERT_TRUE(sim.step());
+  sim::JointCommand before = sim::JointCommand::zero(sim.sensors().q);
+  ASSERT_EQ(sim.controller().update(sim.sensors(), before), sim::ControlStatus::Ok);
+  sim::SensorData bad = sim.sensors();
+  bad.imu.accel.z() = std::numeric_limits<double>::quiet_NaN();
+  sim::JointCommand command = before;
+  EXPECT_EQ(sim.controller().update(bad, command), sim::ControlStatus::Failed);
+  EXPECT_EQ(command.q, before.q);
+  EXPECT_TRUE(command.tau.allFinite() && command.qd.allFinite());
+}
+
+TEST(Walking, BadPlanIsAnErrorNamingIt) {
+  try {
+    sim::Scenario sc = scenario({"controller.config.plan=no_such_plan.yaml"});
+    sim::Simulation sim(sc.setup, std::move(sc.controller));
+    FAIL() << "accepted a missing plan";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_plan.yaml"), std::string::npos) << e.what();
+  }
+  try {
+    scenario({"controller.config.generator=spline"});
+    FAIL() << "accepted an unknown generator";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("generator"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace walk::runner
