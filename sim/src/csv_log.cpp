@@ -101,8 +101,8 @@ void CsvLog::write(const SensorData& s, const GroundTruth& truth,
     for (int i = 0; i < 3; ++i) num(world_force[i]);
     for (int i = 0; i < 3; ++i) num(soles[foot].translation()[i]);
   }
-  if (s.zmp_valid) {
-    for (int i = 0; i < 3; ++i) num(s.zmp[i]);
+  if (truth.zmp_valid) {
+    for (int i = 0; i < 3; ++i) num(truth.zmp[i]);
   } else {
     std::memcpy(buffer_.data() + end_, ",,,", 3);
     end_ += 3;

@@ -40,7 +40,7 @@ bool measuredZmp(const std::vector<FootWrench>& feet, const std::vector<Eigen::I
 }
 
 Sensors::Sensors(Robot& robot, const ImuConfig& imu, std::uint64_t seed)
-    : robot_(&robot), config_(imu), soles_(robot.feet().size()), rng_(seed) {
+    : robot_(&robot), config_(imu), soles_(robot.feet().size()), truth_feet_(robot.feet().size()), rng_(seed) {
   for (const auto& [name, v] : {std::pair{"gyro_noise", imu.gyro_noise},
                                 std::pair{"gyro_bias", imu.gyro_bias},
                                 std::pair{"accel_noise", imu.accel_noise},
@@ -110,12 +110,8 @@ void Sensors::read(double time, SensorData& out) {
   out.imu.gyro = rt * omega + gyro_bias_ + gaussian3(config_.gyro_noise);
   out.imu.accel = rt * (a - g) + accel_bias_ + gaussian3(config_.accel_noise);
 
-  // Feet and the ZMP.
-  for (std::size_t i = 0; i < out.feet.size(); ++i) {
-    out.feet[i] = r.footWrench(static_cast<int>(i));
-    soles_[i] = r.linkPose(r.footLink(static_cast<int>(i)));
-  }
-  out.zmp_valid = measuredZmp(out.feet, soles_, out.zmp);
+  // Feet.
+  for (std::size_t i = 0; i < out.feet.size(); ++i) out.feet[i] = r.footWrench(static_cast<int>(i));
 
 }
 
@@ -127,6 +123,11 @@ void Sensors::readGroundTruth(double time, GroundTruth& out) const {
   out.com = r.centerOfMass();
   out.com_velocity = r.centerOfMassVelocity();
   out.imu_orientation = Eigen::Quaterniond((r.linkPose(imu_link_) * imu_offset_).linear());
+  for (std::size_t i = 0; i < truth_feet_.size(); ++i) {
+    truth_feet_[i] = r.footWrench(static_cast<int>(i));
+    soles_[i] = r.linkPose(r.footLink(static_cast<int>(i)));
+  }
+  out.zmp_valid = measuredZmp(truth_feet_, soles_, out.zmp);
 }
 
 }  // namespace walk::sim

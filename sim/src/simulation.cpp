@@ -227,7 +227,7 @@ bool Simulation::step(CsvLog* log) {
     for (std::size_t i = 0; i < first_row_.feet.size(); ++i) {
       first_row_.feet[i] = robot_->footWrench(static_cast<int>(i));
     }
-    first_row_.zmp_valid = measuredZmp(first_row_.feet, first_soles_, first_row_.zmp);
+    first_truth_.zmp_valid = measuredZmp(first_row_.feet, first_soles_, first_truth_.zmp);
     log->write(first_row_, first_truth_, first_soles_, controller_->references());
   }
 

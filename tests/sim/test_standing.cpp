@@ -65,7 +65,7 @@ Standing stand(const SimulationSetup& setup, double kp, double kd) {
     // Expected specific force at rest: world up (+g) in IMU axes.
     const auto& truth = sim.groundTruth();
     r.up += truth.imu_orientation.inverse() * Eigen::Vector3d(0, 0, 9.81);
-    r.cop += s.zmp.head<2>();
+    r.cop += truth.zmp.head<2>();
     r.com += truth.com.head<2>();
     r.accel += s.imu.accel;
     r.gyro += s.imu.gyro;
@@ -156,7 +156,7 @@ void expectShippedScenarioStands(const char* file, int sweeps) {
         fz += (sim.robot().linkPose(sim.robot().footLink(static_cast<int>(i))).linear() *
                d.feet[i].force).z();
       }
-      cop += d.zmp.head<2>();
+      cop += sim.groundTruth().zmp.head<2>();
       com += sim.groundTruth().com.head<2>();
       ++samples;
     }

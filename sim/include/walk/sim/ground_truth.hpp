@@ -20,6 +20,10 @@ struct GroundTruth {
   Eigen::Vector3d com_velocity = Eigen::Vector3d::Zero();      ///< [m/s]
   /// Orientation of the IMU frame (IMU -> world).
   Eigen::Quaterniond imu_orientation = Eigen::Quaterniond::Identity();
+  /// ZMP of the foot sensors' wrenches at the true sole poses, world [m] (x, y, z = plane
+  /// height; sensors.hpp); valid when the soles carry F_z > 1 N.
+  Eigen::Vector3d zmp = Eigen::Vector3d::Zero();
+  bool zmp_valid = false;
 };
 
 }  // namespace walk::sim

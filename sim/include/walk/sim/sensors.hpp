@@ -13,7 +13,9 @@
 /// Draws come from std::mt19937_64 seeded by the run's seed (Box-Muller), so they are the same
 /// on every platform.
 ///
-/// Measured ZMP (world) from the foot wrenches f_i, tau_i at sole origins p_i (world axes):
+/// The ZMP of the sensed foot wrenches placed at the TRUE sole poses is ground truth (a robot
+/// knows its sole poses only through its estimate), so it is in GroundTruth::zmp, for the log:
+/// from the foot wrenches f_i, tau_i at sole origins p_i (world axes):
 ///   F = sum f_i,  T = sum (tau_i + p_i x f_i),
 ///   p_x = (p_z F_x - T_y) / F_z,  p_y = (T_x + p_z F_y) / F_z,
 /// on the plane z = p_z, the mean height of the loaded soles; valid when F_z > 1 N.
@@ -68,9 +70,6 @@ struct SensorData {
   ImuReading imu;
   /// Foot force/torque sensors, in RobotConfig::feet order (sole frames).
   std::vector<FootWrench> feet;
-  /// Measured ZMP in world [m] (x, y, z = plane height); valid when total F_z > 1 N.
-  Eigen::Vector3d zmp = Eigen::Vector3d::Zero();
-  bool zmp_valid = false;
 };
 
 /// Reads a robot's sensors. The noise generator is seeded once; reads allocate nothing.
@@ -102,7 +101,9 @@ class Sensors {
 
   Robot* robot_;
   ImuConfig config_;
-  std::vector<Eigen::Isometry3d> soles_;  ///< sole frames of the last read (one per foot)
+  // Scratch of readGroundTruth(): true sole frames and foot wrenches (one per foot).
+  mutable std::vector<Eigen::Isometry3d> soles_;
+  mutable std::vector<FootWrench> truth_feet_;
   int imu_link_ = 0;
   Eigen::Isometry3d imu_offset_ = Eigen::Isometry3d::Identity();
   std::mt19937_64 rng_;
