@@ -1,6 +1,8 @@
 // The `balance` controller (runner/position_balance_controller.hpp) on the shipped biped: the
 // cost of one 1 kHz control tick (state observer + stabilizer + foot admittance + whole-body IK)
-// per position stabilizer, and the real-time factor of the balance scenario with it in the loop.
+// per position stabilizer, and the real-time factor of the balance scenario standing 1 s with it
+// in the loop (and with torque_balance / passivity on the torque-actuated biped; its tick is in
+// bench_passivity).
 //
 //   bench_balance --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
@@ -23,7 +25,10 @@ namespace {
 const std::string kScenario = std::string(WALK_SOURCE_DIR) + "/sim/scenarios/biped_stand_balance.yaml";
 
 walk::sim::Scenario scenario(const std::string& stabilizer, std::vector<std::string> overrides) {
-  if (stabilizer != "zmp_admittance") {
+  if (stabilizer == "passivity") {  // the torque-controlled biped under torque_balance
+    overrides.push_back("robot.actuation=torque");
+    overrides.push_back("controller={type: torque_balance, rate: 1000}");
+  } else if (stabilizer != "zmp_admittance") {
     overrides.push_back("controller.config.stabilizer={type: " + stabilizer + "}");
   }
   return walk::sim::loadScenario(kScenario, walk::runner::controllerRegistry(),
@@ -70,6 +75,8 @@ BENCHMARK_CAPTURE(realTimeFactor, zmp_admittance, std::string("zmp_admittance"))
 BENCHMARK_CAPTURE(realTimeFactor, dcm_feedback, std::string("dcm_feedback"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(realTimeFactor, hip_strategy, std::string("hip_strategy"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(realTimeFactor, passivity, std::string("passivity"))
     ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
