@@ -5,6 +5,7 @@
 #include "walk/core/config/config_node.hpp"
 #include "walk/core/error.hpp"
 #include "walk/core/robot/kinematics.hpp"
+#include "walk/runner/controller_model.hpp"
 
 namespace walk::runner {
 
@@ -12,19 +13,7 @@ void load(const ConfigNode& node, PositionBalanceConfig& config) {
   if (node.isNull()) return;
   node.optional("stabilizer", config.stabilizer);
   node.optional("observer", config.observer);
-  if (const auto f = node.optionalChild("foot_admittance")) {
-    bool enabled = true;
-    if (f->has("enabled")) {
-      f->required("enabled", enabled);
-      config.foot_admittance_enabled = enabled;
-    }
-    load(*f, config.foot_admittance);
-  }
-  node.optional("max_com_offset", config.max_com_offset, NumberCheck::between(1e-6, 1.0));
-  if (const auto s = node.optionalChild("servo")) {
-    s->optional("kp", config.servo_kp, NumberCheck::between(0.0, 1e7));
-    s->optional("kd", config.servo_kd, NumberCheck::between(0.0, 1e6));
-  }
+  loadPositionLayer(node, config.layer);
 }
 
 PositionBalanceController::PositionBalanceController(const PositionBalanceConfig& config)
@@ -40,26 +29,7 @@ std::vector<std::string> PositionBalanceController::referenceNames() const {
 
 void PositionBalanceController::reset(const sim::ControllerContext& context,
                                       const sim::SensorData& sensors) {
-  if (context.robot.base != BaseType::Floating) {
-    throw Error("controller balance: needs a floating-base robot");
-  }
-  if (context.robot.feet.empty()) {
-    throw Error("controller balance: the robot has no foot force sensors (robot.feet)");
-  }
-  model_ = std::make_unique<RobotModel>(RobotModel::fromUrdfFile(context.urdf));
-  if (model_->legs().size() != context.robot.feet.size()) {
-    throw Error("controller balance: robot.feet names " +
-                std::to_string(context.robot.feet.size()) + " feet but the model has " +
-                std::to_string(model_->legs().size()) + " legs");
-  }
-  // Feet in the model's leg order must be the sensors' order (WholeBodyIk takes legs order).
-  for (std::size_t i = 0; i < model_->legs().size(); ++i) {
-    if (model_->legs()[i].foot_frame != context.robot.feet[i]) {
-      throw Error("controller balance: robot.feet[" + std::to_string(i) + "] is '" +
-                  context.robot.feet[i] + "' but leg " + std::to_string(i) + " ends at '" +
-                  model_->legs()[i].foot_frame + "' (list the feet in the legs' order)");
-    }
-  }
+  model_ = loadControllerModel(context, "balance");
   dt_ = context.control_period;
   observer_ = std::make_unique<StateObserver>(*model_, context.robot.feet, config_.observer);
   if (observer_->reset(sensors) != EstimatorStatus::Ok) {
@@ -74,8 +44,8 @@ void PositionBalanceController::reset(const sim::ControllerContext& context,
                                        config_.observer.gravity, dt_,
                                        "controller.config.stabilizer");
   const bool zmp_command = stabilizer_->command() == StabilizerCommand::Zmp;
-  if (config_.foot_admittance_enabled.value_or(zmp_command)) {
-    feet_admittance_.emplace(config_.foot_admittance);
+  if (config_.layer.foot_admittance_enabled.value_or(zmp_command)) {
+    feet_admittance_.emplace(config_.layer.foot_admittance);
   } else {
     feet_admittance_.reset();
   }
@@ -112,15 +82,15 @@ void PositionBalanceController::reset(const sim::ControllerContext& context,
   base_target_ = s.base;
   base_upright_ = Eigen::AngleAxisd(base_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   base_target_.linear() = base_upright_;
-  com_target_ = LipmComTarget(config_.max_com_offset);
+  com_target_ = LipmComTarget(config_.layer.max_com_offset);
   com_target_.reset(s.com.head<2>(), Eigen::Vector2d::Zero());
   q_ = sensors.q;
   stabilizer_->reset();
   if (feet_admittance_) feet_admittance_->reset();
 
   command_ = sim::JointCommand::zero(sensors.q);
-  command_.kp.setConstant(config_.servo_kp);
-  command_.kd.setConstant(config_.servo_kd);
+  command_.kp.setConstant(config_.layer.servo_kp);
+  command_.kd.setConstant(config_.layer.servo_kd);
   references_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(referenceNames().size()));
   failed_ = false;
   failure_.clear();

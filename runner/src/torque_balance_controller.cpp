@@ -7,6 +7,7 @@
 #include "walk/core/error.hpp"
 #include "walk/core/robot/dynamics.hpp"
 #include "walk/core/robot/kinematics.hpp"
+#include "walk/runner/controller_model.hpp"
 
 namespace walk::runner {
 
@@ -51,13 +52,7 @@ std::vector<std::string> TorqueBalanceController::referenceNames() const {
 
 void TorqueBalanceController::reset(const sim::ControllerContext& context,
                                     const sim::SensorData& sensors) {
-  if (context.robot.base != BaseType::Floating) {
-    throw Error("controller torque_balance: needs a floating-base robot");
-  }
-  if (context.robot.feet.empty()) {
-    throw Error("controller torque_balance: the robot has no foot force sensors (robot.feet)");
-  }
-  model_ = std::make_unique<RobotModel>(RobotModel::fromUrdfFile(context.urdf));
+  model_ = loadControllerModel(context, "torque_balance");
   const int n = model_->nq();
   if (sensors.q.size() != n || context.robot.effort_limits.size() != n) {
     throw Error("controller torque_balance: the robot has " + std::to_string(n) +
@@ -118,7 +113,7 @@ void TorqueBalanceController::reset(const sim::ControllerContext& context,
 
   const int nv = model_->nv();
   const int feet = static_cast<int>(sole_frames_.size());
-  gravity_ = Eigen::VectorXd::Zero(nv);
+  contact_torques_ = std::make_unique<ContactTorques>(*model_);
   jacobian_ = Matrix6X::Zero(6, nv);
   stance_ = Eigen::MatrixXd::Zero(6 * feet, n);
   y_ = Eigen::VectorXd::Zero(6 * feet);
@@ -163,23 +158,22 @@ sim::ControlStatus TorqueBalanceController::update(const sim::SensorData& sensor
     return fail(describe(output_.failure));
   }
 
-  // tau = g_q - sum J_i,q^T w_i at the estimated base pose.
+  // tau = g_q - sum J_i,q^T w_i at the estimated base pose (contact_torques.hpp), over the
+  // feet in contact; their joint Jacobians stacked for the posture's null space.
   const int n = model_->nq();
   forwardKinematics(*model_, *data_, s.base, sensors.q);
-  gravityTorques(*model_, *data_, gravity_);
-  tau_ = gravity_.tail(n);
   int stance = 0;
   for (std::size_t i = 0; i < sole_frames_.size(); ++i) {
-    const ContactWrench& w = output_.foot_wrenches[i];
-    const bool loaded = input_.feet[i].in_contact;
-    if (!loaded) continue;
+    if (!input_.feet[i].in_contact) continue;
+    loaded_frames_[static_cast<std::size_t>(stance)] = sole_frames_[i];
+    loaded_wrenches_[static_cast<std::size_t>(stance)] = output_.foot_wrenches[i];
     frameJacobian(*model_, *data_, sole_frames_[i], jacobian_);
-    // The wrench is about the sole origin, which is the Jacobian's point.
-    tau_.noalias() -= jacobian_.topRightCorner(3, n).transpose() * w.force;
-    tau_.noalias() -= jacobian_.bottomRightCorner(3, n).transpose() * w.torque;
     stance_.middleRows(6 * stance, 6) = jacobian_.rightCols(n);
     ++stance;
   }
+  const auto count = static_cast<std::size_t>(stance);
+  contact_torques_->compute(*data_, std::span<const int>(loaded_frames_.data(), count),
+                            std::span<const ContactWrench>(loaded_wrenches_.data(), count), tau_);
 
   // Posture PD projected onto the null space of the stance joint Jacobian.
   posture_ = config_.posture_kp * (q0_ - sensors.q) - config_.posture_kd * sensors.qd;

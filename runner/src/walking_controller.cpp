@@ -8,6 +8,7 @@
 #include "walk/core/data_path.hpp"
 #include "walk/core/error.hpp"
 #include "walk/core/robot/kinematics.hpp"
+#include "walk/runner/controller_model.hpp"
 
 namespace walk::runner {
 
@@ -21,20 +22,8 @@ void load(const ConfigNode& node, WalkingConfig& config) {
   if (node.has("generator")) config.generator = node.choice("generator", patternGeneratorNames());
   node.optional("stabilizer", config.stabilizer);
   node.optional("observer", config.observer);
-  if (const auto f = node.optionalChild("foot_admittance")) {
-    if (f->has("enabled")) {
-      bool enabled = true;
-      f->required("enabled", enabled);
-      config.foot_admittance_enabled = enabled;
-    }
-    load(*f, config.foot_admittance);
-  }
+  loadPositionLayer(node, config.layer);
   node.optional("feedforward", config.feedforward);
-  node.optional("max_com_offset", config.max_com_offset, NumberCheck::between(1e-6, 1.0));
-  if (const auto s = node.optionalChild("servo")) {
-    s->optional("kp", config.servo_kp, NumberCheck::between(0.0, 1e7));
-    s->optional("kd", config.servo_kd, NumberCheck::between(0.0, 1e6));
-  }
   if (const auto t = node.optionalChild("touchdown")) {
     t->optional("force", config.touchdown_force, NumberCheck::between(1e-3, 1e5));
     t->optional("speed", config.touchdown_speed, NumberCheck::between(1e-4, 10.0));
@@ -83,15 +72,9 @@ std::vector<std::string> WalkingController::referenceNames() const {
 
 void WalkingController::reset(const sim::ControllerContext& context,
                               const sim::SensorData& sensors) {
-  if (context.robot.base != BaseType::Floating || context.robot.feet.size() != 2) {
-    throw Error("controller walking: needs a floating-base biped with two foot sensors "
-                "(robot.feet: [right sole, left sole])");
-  }
-  model_ = std::make_unique<RobotModel>(RobotModel::fromUrdfFile(context.urdf));
-  if (model_->legs().size() != 2 || model_->legs()[0].foot_frame != context.robot.feet[0] ||
-      model_->legs()[1].foot_frame != context.robot.feet[1]) {
-    throw Error("controller walking: robot.feet must name the right then the left sole, the "
-                "model's legs");
+  model_ = loadControllerModel(context, "walking");
+  if (model_->legs().size() != 2) {
+    throw Error("controller walking: needs a biped (two feet: robot.feet [right sole, left sole])");
   }
   dt_ = context.control_period;
   observer_ = std::make_unique<StateObserver>(*model_, context.robot.feet, config_.observer);
@@ -123,8 +106,8 @@ void WalkingController::reset(const sim::ControllerContext& context,
                                        "controller.config.stabilizer");
   const bool zmp_command = stabilizer_->command() == StabilizerCommand::Zmp;
   feet_admittance_.reset();
-  if (config_.foot_admittance_enabled.value_or(zmp_command)) {
-    feet_admittance_ = std::make_unique<FootAdmittance>(config_.foot_admittance);
+  if (config_.layer.foot_admittance_enabled.value_or(zmp_command)) {
+    feet_admittance_ = std::make_unique<FootAdmittance>(config_.layer.foot_admittance);
   }
   IkSettings ik;
   ik.restarts = 0;
@@ -149,12 +132,12 @@ void WalkingController::reset(const sim::ControllerContext& context,
   phase_hint_ = 0;
   t0_ = sensors.time;
   base_target_ = s.base;
-  com_target_ = LipmComTarget(config_.max_com_offset);
+  com_target_ = LipmComTarget(config_.layer.max_com_offset);
   com_target_.reset(s.com.head<2>(), Eigen::Vector2d::Zero());
   q_ = sensors.q;
   command_ = sim::JointCommand::zero(sensors.q);
-  command_.kp.setConstant(config_.servo_kp);
-  command_.kd.setConstant(config_.servo_kd);
+  command_.kp.setConstant(config_.layer.servo_kp);
+  command_.kd.setConstant(config_.layer.servo_kd);
   references_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(referenceNames().size()));
   failed_ = false;
   failure_.clear();

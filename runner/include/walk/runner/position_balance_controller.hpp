@@ -38,6 +38,7 @@
 #include "walk/core/robot/robot_model.hpp"
 #include "walk/core/robot/whole_body_ik.hpp"
 #include "walk/runner/foot_admittance.hpp"
+#include "walk/runner/position_layer.hpp"
 #include "walk/runner/state_observer.hpp"
 #include "walk/sim/controller.hpp"
 #include "walk/runner/position_stabilizer.hpp"
@@ -50,16 +51,8 @@ struct PositionBalanceConfig {
   PositionStabilizerConfig stabilizer;
   /// Key `observer`.
   StateObserverConfig observer;
-  /// Key `foot_admittance` (its gains, and `enabled`: unset means on for a ZMP-command
-  /// stabilizer, off for a CoM-command one).
-  FootAdmittanceConfig foot_admittance;
-  std::optional<bool> foot_admittance_enabled;
-  /// Zmp command: largest distance of the LIPM CoM target from the estimated CoM per axis [m]
-  /// (key max_com_offset); beyond it the target is pulled back, with the estimated velocity.
-  double max_com_offset = 0.02;
-  /// Joint servo gains (key servo: {kp, kd}) [N m/rad, N m s/rad].
-  double servo_kp = 3000.0;
-  double servo_kd = 300.0;
+  /// The joint layer's keys (position_layer.hpp): foot_admittance, max_com_offset, servo.
+  PositionLayerConfig layer;
 };
 
 /// Strict loading of controller.config (every key optional).

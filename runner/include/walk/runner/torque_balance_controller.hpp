@@ -50,6 +50,7 @@
 
 #include "walk/core/robot/kinematics.hpp"
 #include "walk/core/robot/robot_model.hpp"
+#include "walk/runner/contact_torques.hpp"
 #include "walk/runner/state_observer.hpp"
 #include "walk/sim/controller.hpp"
 #include "walk/stabilizers/passivity.hpp"
@@ -104,7 +105,9 @@ class TorqueBalanceController final : public sim::Controller {
   StabilizerInput input_;
   StabilizerOutput output_;
   std::vector<int> sole_frames_;
-  Eigen::VectorXd gravity_;   ///< g (nv)
+  std::unique_ptr<ContactTorques> contact_torques_;
+  std::array<int, kStabilizerMaxFeet> loaded_frames_{};
+  std::array<ContactWrench, kStabilizerMaxFeet> loaded_wrenches_{};
   Matrix6X jacobian_;         ///< one sole Jacobian (6 x nv)
   Eigen::MatrixXd stance_;    ///< stance joint Jacobian rows (6 kStabilizerMaxFeet x n)
   /// J_q J_q^T + lambda I and its Cholesky factor, per number k of stance feet (6 k x 6 k).

@@ -47,6 +47,7 @@
 #include "walk/planners/step_schedule.hpp"
 #include "walk/runner/contact_torques.hpp"
 #include "walk/runner/foot_admittance.hpp"
+#include "walk/runner/position_layer.hpp"
 #include "walk/runner/position_stabilizer.hpp"
 #include "walk/runner/state_observer.hpp"
 #include "walk/sim/controller.hpp"
@@ -77,10 +78,8 @@ struct WalkingConfig {
     return s;
   }();
   StateObserverConfig observer;
-  FootAdmittanceConfig foot_admittance;
-  std::optional<bool> foot_admittance_enabled;
-  double max_com_offset = 0.02;
-  double servo_kp = 3000.0, servo_kd = 300.0;
+  /// The joint layer's keys (position_layer.hpp): foot_admittance, max_com_offset, servo.
+  PositionLayerConfig layer;
   /// Gravity feed-forward from the measured foot wrenches (key feedforward, contact_torques.hpp).
   bool feedforward = true;
   /// Touch-down detection (key touchdown: {force, speed, depth}).
