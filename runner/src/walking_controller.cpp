@@ -19,11 +19,20 @@ void load(const ConfigNode& node, WalkingConfig& config) {
     config.plan_folder = std::filesystem::path(node.source()).parent_path().string();
   }
   node.optional("steps", config.steps, NumberCheck::between(0, 10000));
+  if (const auto g = node.optionalChild("straight")) {
+    config.straight = true;
+    g->optional("steps", config.straight_steps, NumberCheck::between(1, 1000));
+    g->optional("step_length", config.straight_step_length, NumberCheck::between(-1.0, 1.0));
+    g->optional("cadence", config.straight_cadence, NumberCheck::between(0.1, 10.0));
+    g->optional("double_support_fraction", config.straight_double_support_fraction,
+                NumberCheck::between(0.05, 0.9));
+  }
   if (node.has("generator")) config.generator = node.choice("generator", patternGeneratorNames());
   node.optional("stabilizer", config.stabilizer);
   node.optional("observer", config.observer);
   loadPositionLayer(node, config.layer);
   node.optional("feedforward", config.feedforward);
+  node.optional("tracking_limit", config.tracking_limit, NumberCheck::between(1e-3, 10.0));
   if (const auto t = node.optionalChild("touchdown")) {
     t->optional("force", config.touchdown_force, NumberCheck::between(1e-3, 1e5));
     t->optional("speed", config.touchdown_speed, NumberCheck::between(1e-4, 10.0));
@@ -86,8 +95,15 @@ void WalkingController::reset(const sim::ControllerContext& context,
   const double com_height = s.com.z() - ground_;
 
   // The plan, moved onto the robot's feet, at the robot's CoM height.
-  FootstepPlan plan = config_.plan.empty() ? defaultFootstepPlan()
-                                           : loadFootstepPlan(resolvePlan(config_));
+  FootstepPlan plan;
+  if (config_.straight) {
+    plan = straightFootstepPlan(config_.straight_steps, config_.straight_step_length, 0.2);
+    const double step_time = 1.0 / config_.straight_cadence;
+    plan.timing.double_support = config_.straight_double_support_fraction * step_time;
+    plan.timing.single_support = step_time - plan.timing.double_support;
+  } else {
+    plan = config_.plan.empty() ? defaultFootstepPlan() : loadFootstepPlan(resolvePlan(config_));
+  }
   if (config_.steps > 0 && static_cast<std::size_t>(config_.steps) < plan.steps.size()) {
     plan.steps.resize(static_cast<std::size_t>(config_.steps));
   }
@@ -192,6 +208,24 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
   const ObservedState& s = observer_->state();
   if (s.contacts == 0) return sim::ControlStatus::Ok;  // nothing to stand on: hold
   sampleReference(sensors.time - t0_);
+  // Tracking of the pattern, relative to the planned stance feet (so that the estimator's
+  // odometry drift, which moves the estimated CoM and soles alike, does not count).
+  Eigen::Vector2d sole_est = Eigen::Vector2d::Zero(), sole_plan = Eigen::Vector2d::Zero();
+  int stance = 0;
+  for (std::size_t k = 0; k < 2; ++k) {
+    if (swing_fraction_[k] >= 0.0) continue;
+    sole_est += s.soles[k].translation().head<2>();
+    sole_plan += sole_targets_[k].translation().head<2>();
+    ++stance;
+  }
+  if (stance > 0) {
+    const Eigen::Vector2d deviation = (s.com.head<2>() - sole_est / stance) -
+                                      (input_.reference.com_position.head<2>() - sole_plan / stance);
+    if (deviation.norm() > config_.tracking_limit) {
+      return fail("the estimated CoM left the pattern (relative to the stance feet) by more than "
+                  "tracking_limit");
+    }
+  }
   observer_->fill(input_);
   if (stabilizer_->update(input_, output_) != StabilizerStatus::Ok) {
     return fail(describe(output_.failure));

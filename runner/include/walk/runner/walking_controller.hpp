@@ -27,7 +27,9 @@
 ///    feet in contact at the estimated configuration (contact_torques.hpp), so that the stiff
 ///    servos do not sag under the load (off with feedforward: false).
 /// Everything else (stabilizer, LIPM CoM target for a ZMP command, foot admittance, IK, the
-/// failure rules) is as in `balance` (position_balance_controller.hpp).
+/// failure rules) is as in `balance` (position_balance_controller.hpp); in addition the walk
+/// fails when the estimated CoM is farther than tracking_limit from the pattern's CoM, relative
+/// to the planned stance feet.
 ///
 /// Published references (log columns ref_*): com_x, com_y, com_z (desired CoM), zmp_x, zmp_y
 /// (desired ZMP), zmp_ref_x, zmp_ref_y (pattern ZMP), zmp_meas_x, zmp_meas_y (measured),
@@ -69,6 +71,15 @@ struct WalkingConfig {
   std::string plan_folder;
   /// Only the first `steps` steps of the plan (key steps, >= 1); 0: all.
   int steps = 0;
+  /// Key `straight: {steps, step_length, cadence, double_support_fraction}`: instead of a plan
+  /// file, walk::straightFootstepPlan(steps, step_length, 0.2 m feet apart) with step time
+  /// 1 / cadence [steps/s] split into double support (the fraction) and single support (the
+  /// rest). For sweeps: the largest cadence that still walks is the shortest step time.
+  bool straight = false;
+  int straight_steps = 10;
+  double straight_step_length = 0.2;
+  double straight_cadence = 1.0;
+  double straight_double_support_fraction = 0.2;
   /// Pattern generator (key generator: preview | dcm).
   std::string generator = "preview";
   /// Key `stabilizer` (position_stabilizer.hpp), default dcm_feedback.
@@ -82,6 +93,11 @@ struct WalkingConfig {
   PositionLayerConfig layer;
   /// Gravity feed-forward from the measured foot wrenches (key feedforward, contact_torques.hpp).
   bool feedforward = true;
+  /// Largest horizontal distance of the estimated CoM from the pattern's CoM, both relative to
+  /// the mean of the planned stance soles (estimated and planned), [m] (key tracking_limit,
+  /// > 0): beyond it the robot has lost its pattern and the controller stops with Failed (a walk
+  /// that merely does not fall is not a walk of the plan).
+  double tracking_limit = 0.05;
   /// Touch-down detection (key touchdown: {force, speed, depth}).
   double touchdown_force = 40.0;  ///< [N] (> 0)
   double touchdown_speed = 0.1;   ///< [m/s] (> 0)

@@ -1,0 +1,26 @@
+# The walking speed table of issue 12: for each pattern generator x stabilizer of the `walking`
+# controller, the shortest step time (as the largest cadence, steps per second) that still walks
+# 10 straight steps of 0.2 m, and the longest step that still walks 10 steps at one step per
+# second (double support 20 % of each step). Bisection; a run survives when it completes, does
+# not fall and nothing but the soles touches the ground.
+#
+#   walk-sim compare sim/scenarios/experiments/biped_walk_speed.experiments.yaml --out results/speed
+seeds: [1]
+strategies:
+  - name: preview-zmp_admittance
+    set: {controller: {type: walking, rate: 1000, config: {generator: preview, stabilizer: {type: zmp_admittance}, straight: {steps: 10, step_length: 0.2, cadence: 1.0}}}}
+  - name: dcm-zmp_admittance
+    set: {controller: {type: walking, rate: 1000, config: {generator: dcm, stabilizer: {type: zmp_admittance}, straight: {steps: 10, step_length: 0.2, cadence: 1.0}}}}
+  - name: preview-dcm_feedback
+    set: {controller: {type: walking, rate: 1000, config: {generator: preview, stabilizer: {type: dcm_feedback}, straight: {steps: 10, step_length: 0.2, cadence: 1.0}}}}
+  - name: dcm-dcm_feedback
+    set: {controller: {type: walking, rate: 1000, config: {generator: dcm, stabilizer: {type: dcm_feedback}, straight: {steps: 10, step_length: 0.2, cadence: 1.0}}}}
+experiments:
+  - name: largest_cadence_20cm_steps
+    scenario: ../biped_walk.yaml
+    set: {duration: 16.5, log.rate: 10}
+    search: {key: controller.config.straight.cadence, low: 0.8, high: 4.0, tolerance: 0.05}
+  - name: longest_step_at_1_step_per_s
+    scenario: ../biped_walk.yaml
+    set: {duration: 14, log.rate: 10}
+    search: {key: controller.config.straight.step_length, low: 0.05, high: 0.6, tolerance: 0.01}
