@@ -121,7 +121,8 @@ void TorqueBalanceController::reset(const sim::ControllerContext& context,
     const auto i = static_cast<std::size_t>(k - 1);
     const int m = k <= feet ? 6 * k : 0;
     gram_[i] = Eigen::MatrixXd::Identity(m, m);
-    llt_[i] = Eigen::LLT<Eigen::MatrixXd>(m);
+    // compute() sizes the factor (and sets its info; Eigen's LLT(size) leaves the info
+    // uninitialised, so it is never copied).
     if (m > 0) llt_[i].compute(gram_[i]);
   }
   tau_ = Eigen::VectorXd::Zero(n);

@@ -102,7 +102,11 @@ void WalkingController::reset(const sim::ControllerContext& context,
     plan.timing.double_support = config_.straight_double_support_fraction * step_time;
     plan.timing.single_support = step_time - plan.timing.double_support;
   } else {
-    plan = config_.plan.empty() ? defaultFootstepPlan() : loadFootstepPlan(resolvePlan(config_));
+    try {
+      plan = config_.plan.empty() ? defaultFootstepPlan() : loadFootstepPlan(resolvePlan(config_));
+    } catch (const Error& e) {
+      throw Error(std::string("controller.config.plan: ") + e.what());
+    }
   }
   if (config_.steps > 0 && static_cast<std::size_t>(config_.steps) < plan.steps.size()) {
     plan.steps.resize(static_cast<std::size_t>(config_.steps));

@@ -102,6 +102,7 @@ TEST(Walking, BadPlanIsAnErrorNamingIt) {
     FAIL() << "accepted a missing plan";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("no_such_plan.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("controller.config.plan"), std::string::npos) << e.what();
   }
   try {
     scenario({"controller.config.generator=spline"});
