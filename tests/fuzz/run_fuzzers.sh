@@ -25,11 +25,15 @@ all_targets="urdf footstep_plan scenario mpc_problem"
 sanitize="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 flags="$sanitize -fsanitize=fuzzer-no-link -g -O1"
 launcher=""
-if command -v ccache >/dev/null 2>&1; then launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"; fi
+if command -v ccache >/dev/null 2>&1; then
+  launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache"
+fi
 
 configure() {
-  # No CMAKE_BUILD_TYPE: the flags above are the whole optimisation (and asserts stay on).
-  cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE= -DCMAKE_C_COMPILER=clang \
+  # A build type of our own with no flags of its own: the flags above are the whole
+  # optimisation and asserts stay on (an empty CMAKE_BUILD_TYPE is made Release by the top
+  # CMakeLists.txt, which would add -O3 -DNDEBUG).
+  cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Fuzz -DCMAKE_C_COMPILER=clang \
     -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
     -DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" \
     -DWALK_BUILD_FUZZERS=ON $launcher >/dev/null
