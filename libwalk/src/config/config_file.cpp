@@ -1,14 +1,21 @@
 #include "walk/core/config/config_file.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <utility>
 
 #include "config_tree.hpp"
 #include "walk/core/error.hpp"
+#include "yaml_text_check.hpp"
 
 namespace walk {
 
@@ -47,11 +54,88 @@ bool isPlainTag(const std::string& tag) {
 
 // Copies a yaml-cpp document into a ConfigValue tree. An alias is copied at every place it
 // is used, so a short text can stand for an exponentially large tree: the number of nodes
-// made is counted and bounded (kMaxNodes), as is the depth (kMaxDepth).
+// is bounded (kMaxNodes), as is the depth (kMaxDepth). checkSize() counts the nodes before
+// any is made, cheaply: an alias is the very yaml-cpp node of its anchor, so the size of a
+// shared list or map is counted once and reused. convert() counts the nodes it makes too.
 struct Converter {
+  Converter(const std::string& name, int index) : source_name(name), source(index) {}
+
   const std::string& source_name;
   int source;
   std::size_t nodes = 0;
+
+  // Counts above kMaxNodes are not needed: a size is at most kMaxNodes + 1 ("too many").
+  static constexpr std::size_t kTooMany = kMaxNodes + 1;
+  // A list or map of the document: its position (an alias shares its anchor's) and kind.
+  using NodeKey = std::pair<int, int>;
+  std::map<NodeKey, std::size_t> sizes;  // expanded sizes of the lists and maps counted
+  std::set<NodeKey> counting;            // being counted (a recursive alias reaches one)
+
+  static NodeKey keyOf(const YAML::Node& n) {
+    return {n.Mark().pos, static_cast<int>(n.Type())};
+  }
+
+  // Number of nodes convert() would make of `n` (itself, its list items and map values),
+  // at most kTooMany.
+  std::size_t expandedSize(const YAML::Node& n, int depth) {
+    if (!n.IsSequence() && !n.IsMap()) return 1;
+    // Too deep, or an alias inside its own anchor: convert() reports the depth.
+    if (depth > kMaxDepth) return 1;
+    const NodeKey key = keyOf(n);
+    const bool known_position = !n.Mark().is_null();
+    if (known_position) {
+      if (const auto it = sizes.find(key); it != sizes.end()) return it->second;
+      if (!counting.insert(key).second) return 1;
+    }
+    std::size_t total = 1;
+    for (auto it = n.begin(); it != n.end() && total < kTooMany; ++it) {
+      const YAML::Node child = n.IsMap() ? YAML::Node(it->second) : YAML::Node(*it);
+      total = std::min(kTooMany, total + expandedSize(child, depth + 1));
+    }
+    if (known_position) {
+      counting.erase(key);
+      sizes.emplace(key, total);
+    }
+    return total;
+  }
+
+  // Rejects a document of more than kMaxNodes nodes, naming the node at which convert()
+  // would pass the limit (the (kMaxNodes + 1)-th in document order).
+  void checkSize(const YAML::Node& root, const std::string& root_path) {
+    if (expandedSize(root, 0) <= kMaxNodes) return;
+    YAML::Node n = root;
+    std::string path = root_path;
+    YAML::Mark key_mark = YAML::Mark::null_mark();  // of the last map key on the way
+    std::size_t index = kTooMany;  // of the node sought, in document order within n, from 1
+    int depth = 0;
+    while (index > 1 && depth <= kMaxDepth) {
+      --index;  // n itself
+      bool descended = false;
+      std::size_t i = 0;
+      for (auto it = n.begin(); it != n.end(); ++it, ++i) {
+        const YAML::Node child = n.IsMap() ? YAML::Node(it->second) : YAML::Node(*it);
+        const std::size_t size = expandedSize(child, depth + 1);
+        if (index <= size) {
+          if (n.IsMap()) {
+            const YAML::Node key = it->first;
+            path = joinPath(path, key.IsScalar() ? key.Scalar() : "?");
+            key_mark = key.Mark();
+          } else {
+            path += "[" + std::to_string(i) + "]";
+          }
+          n = child;
+          descended = true;
+          break;
+        }
+        index -= size;
+      }
+      if (!descended) break;
+      ++depth;
+    }
+    throw Error(position(source_name, key_mark) + ": more than " +
+                std::to_string(kMaxNodes) + " nodes with its aliases expanded (at key '" +
+                path + "'); a configuration this large is not supported (an alias bomb?)");
+  }
 
   std::unique_ptr<ConfigValue> convert(const YAML::Node& n, const std::string& path,
                                        const YAML::Mark& fallback, int depth) {
@@ -157,6 +241,46 @@ struct Converter {
   }
 };
 
+// Receives the events of yaml-cpp's parser and keeps only where each document starts.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> marks;
+  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// The number of YAML documents of a text, parsed without building them (YAML::Exception if
+// malformed). yaml-cpp's YAML::LoadAll makes documents until the text is used up and never
+// stops on a token that no document consumes (findStrayComma() rejects the one known); here a
+// document that starts where the one before started is an error, whatever the token.
+std::size_t countDocuments(const std::string& text, const std::string& what) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  std::size_t documents = 0;
+  while (parser.HandleNextDocument(starts)) {
+    ++documents;
+    const auto& m = starts.marks;
+    const bool stuck = m.size() >= 2 && m[m.size() - 1].pos == m[m.size() - 2].pos;
+    // Each document takes one character at least (the text has no more documents).
+    if (stuck || documents > text.size() + 1) {
+      throw Error(position(what, m.empty() ? YAML::Mark::null_mark() : m.back()) +
+                  ": malformed YAML: the YAML reader cannot go past this point");
+    }
+  }
+  return documents;
+}
+
 // Parses one YAML document; `what` prefixes errors ("file.yaml" or the override).
 // An override's value is one line: its errors give the column in the value, not a position.
 std::unique_ptr<ConfigValue> parseDocument(const std::string& text, const std::string& what,
@@ -166,9 +290,23 @@ std::unique_ptr<ConfigValue> parseDocument(const std::string& text, const std::s
     throw Error(what + ": " + std::to_string(text.size()) + " bytes, more than the " +
                 std::to_string(kMaxBytes) + " a configuration text may have");
   }
-  std::vector<YAML::Node> docs;
+  // Where yaml-cpp would not stop (yaml_text_check.hpp).
+  if (const auto comma = detail::findStrayComma(text)) {
+    const std::string why =
+        "a ',' outside every [list] and {map}: YAML separates only the entries of a "
+        "flow collection by commas (quote a value that holds one)";
+    if (is_override) {
+      throw Error(what + ": malformed YAML value: " + why + " (at column " +
+                  std::to_string(comma->column + 1) + " of the value)");
+    }
+    throw Error(what + ":" + std::to_string(comma->line + 1) + ":" +
+                std::to_string(comma->column + 1) + ": malformed YAML: " + why);
+  }
+  YAML::Node doc;
+  std::size_t documents = 0;
   try {
-    docs = YAML::LoadAll(text);
+    documents = countDocuments(text, what);
+    if (documents == 1) doc = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     if (is_override) {
       const std::string at =
@@ -177,16 +315,17 @@ std::unique_ptr<ConfigValue> parseDocument(const std::string& text, const std::s
     }
     throw Error(position(what, e.mark) + ": malformed YAML: " + e.msg);
   }
-  if (docs.size() > 1) {
-    throw Error(what + ": expected one YAML document, found " + std::to_string(docs.size()));
+  if (documents > 1) {
+    throw Error(what + ": expected one YAML document, found " + std::to_string(documents));
   }
-  if (docs.empty()) {
+  if (documents == 0) {
     auto v = std::make_unique<ConfigValue>();
     v->source = source;
     return v;
   }
-  Converter converter{what, source};
-  return converter.convert(docs.front(), path_prefix, YAML::Mark::null_mark(), 0);
+  Converter converter(what, source);
+  converter.checkSize(doc, path_prefix);
+  return converter.convert(doc, path_prefix, YAML::Mark::null_mark(), 0);
 }
 
 void forgetPositions(ConfigValue& v) {
