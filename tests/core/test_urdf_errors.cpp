@@ -1,6 +1,7 @@
 // Bad URDF input: every case gives a walk::Error whose message names what is wrong.
 
 #include <gtest/gtest.h>
+#include <malloc.h>
 
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,17 @@
 #include "walk/core/error.hpp"
 #include "walk/core/robot/robot_model.hpp"
 #include "walk/core/robot/urdf_parse.hpp"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define WALK_TEST_HAS_LSAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define WALK_TEST_HAS_LSAN 1
+#endif
+#endif
+#ifdef WALK_TEST_HAS_LSAN
+#include <sanitizer/lsan_interface.h>
+#endif
 
 namespace walk {
 namespace {
@@ -172,6 +184,46 @@ TEST(UrdfErrors, JointLoopIsRejected) {
   expectContains(message, "joint loop");
   expectContains(message, "'hip'");
   expectContains(message, "'knee'");
+}
+
+TEST(UrdfErrors, RejectedJointLoopLeavesNoMemoryBehind) {
+  // urdfdom's links own their children: a loop a -> b -> a outlived the rejected model (the
+  // fuzzer's LeakSanitizer found it on tests/fuzz/regressions/urdf/joint_loop.error.urdf).
+  const auto link = [](const std::string& name) { return "<link name=\"" + name + "\">" + std::string(kLink) + "</link>"; };
+  const auto joint = [](const std::string& name, const std::string& parent, const std::string& child) {
+    return "<joint name=\"" + name + "\" type=\"revolute\"><parent link=\"" + parent +
+           "\"/><child link=\"" + child + "\"/><axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
+  };
+  const std::string xml = "<robot name=\"r\">" + link("base") + link("a") + link("b") +
+                          joint("j1", "base", "a") + joint("j2", "a", "b") + joint("j3", "b", "a") +
+                          "</robot>";
+  ASSERT_NE(loadError(xml, "loop.urdf").find("joint loop"), std::string::npos);
+#ifdef WALK_TEST_HAS_LSAN
+  EXPECT_EQ(__lsan_do_recoverable_leak_check(), 0) << "LeakSanitizer reported a leak";
+#else
+  // Bytes in use by malloc grow by the leaked links on every rejection (about 1.5 kB).
+  const std::size_t before = mallinfo2().uordblks;
+  for (int k = 0; k < 200; ++k) (void)loadError(xml, "loop.urdf");
+  const std::size_t after = mallinfo2().uordblks;
+  EXPECT_LT(after, before + 20'000) << "bytes in use grew from " << before << " to " << after;
+#endif
+}
+
+TEST(UrdfErrors, LinkWithTwoParentJointsIsRejected) {
+  // urdfdom keeps both joints of a link named as the child twice; the model was a graph.
+  const auto link = [](const std::string& name) { return "<link name=\"" + name + "\">" + std::string(kLink) + "</link>"; };
+  const auto joint = [](const std::string& name, const std::string& parent, const std::string& child) {
+    return "<joint name=\"" + name + "\" type=\"revolute\"><parent link=\"" + parent +
+           "\"/><child link=\"" + child + "\"/><axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
+  };
+  const std::string xml = "<robot name=\"r\">" + link("base") + link("arm") + link("tool") +
+                          joint("shoulder", "base", "arm") + joint("mount", "base", "tool") +
+                          joint("weld", "tool", "arm") + "</robot>";
+  const std::string message = loadError(xml, "two.urdf");
+  expectContains(message, "two.urdf");
+  expectContains(message, "link 'arm' is the child of two joints");
+  expectContains(message, "'shoulder'");
+  expectContains(message, "'weld'");
 }
 
 TEST(UrdfErrors, UnparsableNumbersReportUrdfdomsMessage) {

@@ -171,20 +171,57 @@ std::string readElements(const std::string& xml, const std::string& source,
   return printer.Str();
 }
 
+// urdfdom's links own their child links (shared_ptr) and refer to their parent weakly: a joint
+// loop, which urdfdom accepts and checkTree() rejects, is a ring of owners that outlives the
+// model. A model that is given up is taken apart first.
+void releaseLinks(urdf::ModelInterface& model) {
+  for (auto& entry : model.links_) {
+    entry.second->child_links.clear();
+    entry.second->child_joints.clear();
+  }
+}
+
 void checkTree(const urdf::ModelInterface& model, const std::string& source) {
   const auto root = model.getRoot();
   if (!root) {
     throw Error(source + ": invalid URDF: no root link");
   }
-  std::set<std::string> reached{root->name};
+  // Each reached link with its parent link and joint on the way from the root.
+  std::map<std::string, std::pair<std::string, std::string>> reached{{root->name, {"", ""}}};
   std::vector<const urdf::Link*> stack{root.get()};
   while (!stack.empty()) {
     const urdf::Link* link = stack.back();
     stack.pop_back();
-    for (const auto& child : link->child_links) {
-      if (reached.insert(child->name).second) {
+    for (std::size_t k = 0; k < link->child_links.size(); ++k) {
+      const auto& child = link->child_links[k];
+      // urdfdom adds a joint's child link and the joint at the same index.
+      const std::string joint = k < link->child_joints.size() ? link->child_joints[k]->name
+                                : child->parent_joint        ? child->parent_joint->name
+                                                             : std::string();
+      const auto [it, first] = reached.emplace(child->name, std::make_pair(link->name, joint));
+      if (first) {
         stack.push_back(child.get());
+        continue;
       }
+      // A link reached twice is the child of two joints (urdfdom keeps both): a loop if it
+      // is an ancestor of the link it is reached from again.
+      std::vector<std::string> joints{joint};
+      for (std::string at = link->name; !at.empty() && at != child->name;
+           at = reached.at(at).first) {
+        joints.push_back(reached.at(at).second);
+      }
+      if (joints.back().empty()) {  // the root reached: no loop
+        throw Error(source + ": link '" + cut(child->name) + "' is the child of two joints, '" +
+                    cut(it->second.second) + "' and '" + cut(joint) +
+                    "' (a URDF must be a tree from the root '" + cut(root->name) + "')");
+      }
+      std::string names;
+      for (auto j = joints.rbegin(); j != joints.rend(); ++j) {
+        names += (names.empty() ? "'" : ", '") + cut(*j) + "'";
+      }
+      throw Error(source + ": joint loop through joints " + names + " (link '" +
+                  cut(child->name) + "' is its own ancestor; a URDF must be a tree from the root '" +
+                  cut(root->name) + "')");
     }
   }
   for (const auto& [name, link] : model.links_) {
@@ -434,13 +471,19 @@ UrdfDocument parseUrdfDocument(const std::string& xml, const std::string& source
     console_bridge::restorePreviousOutputHandler();
   }
   if (!model || handler.errors) {
+    if (model) releaseLinks(*model);
     throw Error(source + ": invalid URDF: " +
                 (handler.messages.empty() ? std::string("urdfdom rejected the document")
                                           : handler.messages));
   }
-  checkTree(*model, source);
-  doc.world_joint = mapWorldFloatingJoint(*model);
-  checkRanges(*model, source);
+  try {
+    checkTree(*model, source);
+    doc.world_joint = mapWorldFloatingJoint(*model);
+    checkRanges(*model, source);
+  } catch (...) {
+    releaseLinks(*model);  // a rejected joint loop would leak its links
+    throw;
+  }
 
   std::set<std::string> listed;
   for (const std::string& name : element_order) {
