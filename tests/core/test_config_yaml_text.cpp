@@ -67,6 +67,17 @@ TEST(ConfigYamlText, StrayCommaIsRejectedAtItsPosition) {
   }
 }
 
+TEST(ConfigYamlText, NulCharacterIsRejectedAtItsPosition) {
+  // yaml-cpp reads a text that starts with a NUL as UTF-16: "\0," is a stray comma (a hang).
+  using namespace std::string_literals;
+  EXPECT_CONTAINS(errorOf([] { ConfigFile::parse("\0,"s, "nul.yaml"); }),
+                  "nul.yaml:1:1: malformed YAML: a NUL character");
+  EXPECT_CONTAINS(errorOf([] { ConfigFile::parse("\xFF\xFE,\0"s, "nul.yaml"); }),
+                  "nul.yaml:1:4: malformed YAML: a NUL character");
+  EXPECT_CONTAINS(errorOf([] { ConfigFile::parse("a: 1\nb: \"x\0y\"\n"s, "nul.yaml"); }),
+                  "nul.yaml:2:6: malformed YAML: a NUL character");
+}
+
 TEST(ConfigYamlText, StrayCommaOfAnOverrideIsRejected) {
   ConfigFile f = ConfigFile::parse("a: 1\n", "f.yaml");
   const std::string e = errorOf([&] { f.applyOverride("a=[1, 2],"); });

@@ -291,16 +291,21 @@ std::unique_ptr<ConfigValue> parseDocument(const std::string& text, const std::s
                 std::to_string(kMaxBytes) + " a configuration text may have");
   }
   // Where yaml-cpp would not stop (yaml_text_check.hpp).
-  if (const auto comma = detail::findStrayComma(text)) {
-    const std::string why =
-        "a ',' outside every [list] and {map}: YAML separates only the entries of a "
-        "flow collection by commas (quote a value that holds one)";
+  const auto reject = [&](const detail::TextPosition& at, const std::string& why) {
     if (is_override) {
       throw Error(what + ": malformed YAML value: " + why + " (at column " +
-                  std::to_string(comma->column + 1) + " of the value)");
+                  std::to_string(at.column + 1) + " of the value)");
     }
-    throw Error(what + ":" + std::to_string(comma->line + 1) + ":" +
-                std::to_string(comma->column + 1) + ": malformed YAML: " + why);
+    throw Error(what + ":" + std::to_string(at.line + 1) + ":" + std::to_string(at.column + 1) +
+                ": malformed YAML: " + why);
+  };
+  if (const auto nul = detail::findNul(text)) {
+    reject(*nul, "a NUL character (a configuration is UTF-8 text, which holds none)");
+  }
+  if (const auto comma = detail::findStrayComma(text)) {
+    reject(*comma,
+           "a ',' outside every [list] and {map}: YAML separates only the entries of a flow "
+           "collection by commas (quote a value that holds one)");
   }
   YAML::Node doc;
   std::size_t documents = 0;

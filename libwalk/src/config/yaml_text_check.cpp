@@ -268,6 +268,16 @@ class TextScan {
 
 }  // namespace
 
+std::optional<TextPosition> findNul(const std::string& text) {
+  const std::size_t nul = text.find('\0');
+  if (nul == std::string::npos) return std::nullopt;
+  const std::size_t line_start = text.rfind('\n', nul);
+  TextPosition at;
+  for (std::size_t i = 0; i < nul; ++i) at.line += text[i] == '\n' ? 1 : 0;
+  at.column = static_cast<int>(line_start == std::string::npos ? nul : nul - line_start - 1);
+  return at;
+}
+
 std::optional<TextPosition> findStrayComma(const std::string& text) {
   return TextScan(text).run();
 }

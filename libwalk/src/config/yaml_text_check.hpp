@@ -22,4 +22,9 @@ struct TextPosition {
 /// of a flow collection, are not reported.
 std::optional<TextPosition> findStrayComma(const std::string& text);
 
+/// The first NUL character, if any. YAML text holds none; yaml-cpp takes a text with a NUL
+/// in its first bytes for UTF-16 or UTF-32 ("\0," is a UTF-16 comma, on which it loops as
+/// on a stray comma), which findStrayComma(), reading UTF-8, cannot see.
+std::optional<TextPosition> findNul(const std::string& text);
+
 }  // namespace walk::detail
