@@ -9,7 +9,8 @@
 # Targets: urdf footstep_plan scenario mpc_problem (tests/fuzz/fuzz_targets.hpp).
 # Environment: WALK_FUZZ_BUILD (build folder, default build-fuzz), WALK_FUZZ_JOBS (parallel
 # compile jobs, default 2), WALK_FUZZ_ARGS (more libFuzzer flags).
-# Needs Debian's clang and libclang-rt-14-dev (the fuzzer and sanitizer runtimes).
+# Needs Debian's clang and libclang-rt-14-dev (the fuzzer and sanitizer runtimes), and llvm-14
+# for llvm-symbolizer (reports with file and line); ccache is used if installed.
 #
 # The seed corpus is made from the repository's files: the shipped robots, plans and scenarios
 # and the regression inputs. New inputs are kept in <build>/corpus/<target>/; crashes, leaks,
@@ -46,8 +47,8 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 if [ "${1:-}" = "--tests" ]; then
   configure
   tests="core_test_config_node core_test_config_overrides core_test_config_writer
-         core_test_config_limits planners_test_footstep_plan sim_test_scenario
-         fuzz_test_regressions"
+         core_test_config_limits core_test_config_yaml_text core_test_urdf_errors
+         planners_test_footstep_plan sim_test_scenario fuzz_test_regressions"
   # shellcheck disable=SC2086
   cmake --build "$build" -j "$jobs" --target $tests
   status=0
@@ -111,6 +112,8 @@ for t in $targets; do
   for f in $seeds "$src/tests/fuzz/regressions/$t"/*; do
     [ -f "$f" ] && cp "$f" "$corpus/seed-$(basename "$f")"
   done
+  stamp="$build/fuzz_$t.started"
+  touch "$stamp"
   exe=$(find "$build" -name "fuzz_$t" -type f -perm -u+x | head -n 1)
   echo "== fuzz_$t for $seconds s (corpus $corpus)"
   # One worker process at a time (-fork=1; the machine is shared) that is restarted after a
@@ -120,9 +123,11 @@ for t in $targets; do
   "$exe" "$corpus" -dict="$dict" -max_total_time="$seconds" -max_len=65536 -timeout=10 \
     -rss_limit_mb=2048 -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
     -artifact_prefix="$artifacts/" ${WALK_FUZZ_ARGS:-} >"$build/fuzz_$t.log" 2>&1 || status=1
-  tail -n 5 "$build/fuzz_$t.log"
-  found=$(find "$artifacts" -type f | wc -l)
-  echo "== fuzz_$t: $found finding(s) in $artifacts"
+  grep -v NEW_FUNC "$build/fuzz_$t.log" | tail -n 3
+  # Only this run's findings (the folder keeps those of earlier runs).
+  found=$(find "$artifacts" -type f -newer "$stamp" | wc -l)
+  echo "== fuzz_$t: $found new finding(s) in $artifacts"
+  find "$artifacts" -type f -newer "$stamp" | sed 's/^/   /'
   [ "$found" -eq 0 ] || status=1
 done
 exit $status

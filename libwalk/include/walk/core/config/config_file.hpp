@@ -32,10 +32,9 @@ class ConfigFile {
 
   /// Reads and parses a YAML file. Errors (walk::Error): the file cannot be opened (message
   /// names the path and the reason), malformed YAML (file, line and column), duplicate keys,
-  /// non-scalar keys, more than one document, a ',' outside every flow collection (file,
-  /// line and column; yaml-cpp 0.7 would loop forever on some), a text longer than
-  /// kMaxBytes, a document of more than kMaxNodes nodes once its aliases are expanded (an
-  /// "alias bomb", rejected before its nodes are made) or nested deeper than kMaxDepth levels.
+  /// non-scalar keys, more than one document, a text longer than kMaxBytes, a document of
+  /// more than kMaxNodes nodes once its aliases are expanded (an "alias bomb") or nested
+  /// deeper than kMaxDepth levels.
   static ConfigFile load(const std::string& path);
   /// Parses YAML text; `source_name` stands for the file name in error messages. Same errors
   /// as load() (except the file ones).
