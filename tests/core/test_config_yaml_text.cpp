@@ -43,6 +43,8 @@ TEST(ConfigYamlText, StrayCommaIsRejectedAtItsPosition) {
       "&anchor ,",                             // after an anchor
       "!!str,",                                // after a tag
       "&a a\n,",                               // an anchored plain scalar does not go on at column 0
+      " !t a\n,",                              // nor a tagged one
+      "\"\"g\n,",                               // nor one after a quoted scalar on its line
       "- a\n- b\n,",                           // a line at the list's column that is no entry
       "- a: 1\n  b: [x, y]\n,",                // the same, list of maps
       "- ? a\n  : b\n,",                       // the same, explicit key
@@ -116,8 +118,13 @@ TEST(ConfigYamlText, CommasOfValuesCommentsAndFlowCollectionsLoad) {
   EXPECT_EQ(r.child("entries")[1].as<std::string>(), "r , s");
   r.ignoreAll();
 
-  // A top-level plain scalar goes on at any column.
+  // A top-level plain scalar goes on at any column, also after "--- &a"; a value after
+  // "k: &a" at any column deeper than the key.
   EXPECT_EQ(ConfigFile::parse("x\n, y", "top.yaml").root().as<std::string>(), "x , y");
+  EXPECT_EQ(ConfigFile::parse("--- &a x\n, y", "top.yaml").root().as<std::string>(), "x , y");
+  const ConfigFile k = ConfigFile::parse("k: &a x\n , y\n", "key.yaml");
+  EXPECT_EQ(k.root().child("k").as<std::string>(), "x , y");
+  k.root().ignoreAll();
 }
 
 }  // namespace

@@ -74,6 +74,8 @@ class TextScan {
   int block_parent_ = -1;       // its collection's column
   int block_indent_ = -1;       // its content's indentation (-1: not seen yet)
   int key_column_ = -1;         // where the node that may turn out to be a key began
+  bool key_allowed_ = true;     // a key may begin here (not after ": " or "--- ")
+  bool node_key_allowed_ = true;  // ... where the current node began
 
   char at(std::size_t i) const { return i < line_.size() ? line_[i] : '\n'; }
   bool blankOrEnd(std::size_t i) const { return i >= line_.size() || isBlank(line_[i]); }
@@ -100,6 +102,7 @@ class TextScan {
         indents_.clear();
         plain_ = Plain::None;
         key_column_ = -1;
+        key_allowed_ = false;
         i = 3;  // after "---" a node may follow; after "..." only a comment may
 
       } else if (empty) {
@@ -119,6 +122,7 @@ class TextScan {
         plain_ = Plain::None;
         if (flow_depth_ == 0) {
           key_column_ = -1;
+          key_allowed_ = true;
           closeIndents(first);
         }
         i = first;
@@ -152,7 +156,10 @@ class TextScan {
   }
 
   void startNode(std::size_t i) {
-    if (flow_depth_ == 0 && key_column_ < 0) key_column_ = static_cast<int>(i);
+    if (flow_depth_ == 0 && key_column_ < 0) {
+      key_column_ = static_cast<int>(i);
+      node_key_allowed_ = key_allowed_;
+    }
   }
 
   void scanTokens(std::size_t i) {
@@ -192,27 +199,32 @@ class TextScan {
         if (!flow) {
           openIndent(static_cast<int>(i), c == '-');
           key_column_ = -1;
+          key_allowed_ = true;
         }
         ++i;
       } else if (c == ':' && (blankOrEnd(i + 1) || (flow && isFlowIndicator(at(i + 1))))) {
         if (!flow) {
           openIndent(key_column_ >= 0 ? key_column_ : static_cast<int>(i), false);
           key_column_ = -1;
+          key_allowed_ = false;
         }
         ++i;
       } else {
         startNode(i);
         const int node_column = key_column_;
+        const int plain_column = static_cast<int>(i);
         i = skipPlain(i);
         if (i >= line_.size()) {
           plain_ = flow ? Plain::Flow : Plain::Block;
           // Continuation lines go deeper than the enclosing collection and, as yaml-cpp
-          // reads it, than an anchor or tag the node began with ("&a x" at column 0: a
-          // line at column 0 is no continuation).
+          // reads it, than a token before the scalar on its line (an anchor, a tag, a
+          // quoted scalar) that began where a key could begin, at the start of a line or
+          // after "- ": after "&a x" at column 0, a line at column 0 is no continuation;
+          // after "k: &a x" or "--- &a x" it is.
           plain_parent_ = topIndent();
-          if (!flow && node_column > plain_parent_ && node_column < static_cast<int>(i)) {
-            const std::size_t start = static_cast<std::size_t>(node_column);
-            if (line_[start] == '&' || line_[start] == '!') plain_parent_ = node_column;
+          if (!flow && node_key_allowed_ && node_column > plain_parent_ &&
+              node_column < plain_column) {
+            plain_parent_ = node_column;
           }
           return;
         }
