@@ -12,7 +12,8 @@
 # (CoM offset while held, time to settle after the release; 40 N at the pelvis, 0.93 m up, asks
 # for a ZMP f h / (M g) = 9.2 cm ahead of the CoM's ground point before any CoM motion, 3 mm
 # from the toe of this 41 kg biped: no strategy here holds it); both soles on platforms moving +-2 mm at 1 to
-# 8 Hz, in and out of phase (5 s, the largest trunk tilt, pass = survived); the floor tilting
+# 8 Hz, in and out of phase (5 s, the largest trunk tilt and CoM displacement, pass =
+# survived); the floor tilting
 # by 5 degrees in pitch over 4 s; a near-singular stance (knees at 0.1 rad, 5.7 degrees from
 # straight) pushed by 60 N; the trunk (pelvis) 20 % heavier than the controller's model, pushed
 # by 60 N.
@@ -75,34 +76,66 @@ experiments:
     scenario: ../biped_stand_balance.yaml
     set: {duration: 5, disturbances: [], terrain: {type: platforms, platforms: [{position: [0, -0.1], amplitude: 0.002, frequency: 1, phase: 0}, {position: [0, 0.1], amplitude: 0.002, frequency: 1, phase: 0}]}}
     metric: max_base_tilt
+  - name: platforms_1Hz_in_phase_com
+    scenario: ../biped_stand_balance.yaml
+    set: {duration: 5, disturbances: [], terrain: {type: platforms, platforms: [{position: [0, -0.1], amplitude: 0.002, frequency: 1, phase: 0}, {position: [0, 0.1], amplitude: 0.002, frequency: 1, phase: 0}]}}
+    metric: max_com_displacement
   - name: platforms_2Hz_in_phase
     scenario: ../biped_stand_balance.yaml
     set: {duration: 5, disturbances: [], terrain: {type: platforms, platforms: [{position: [0, -0.1], amplitude: 0.002, frequency: 2, phase: 0}, {position: [0, 0.1], amplitude: 0.002, frequency: 2, phase: 0}]}}
     metric: max_base_tilt
+  - name: platforms_2Hz_in_phase_com
+    scenario: ../biped_stand_balance.yaml
+    set: {duration: 5, disturbances: [], terrain: {type: platforms, platforms: [{position: [0, -0.1], amplitude: 0.002, frequency: 2, phase: 0}, {position: [0, 0.1], amplitude: 0.002, frequency: 2, phase: 0}]}}
+    metric: max_com_displacement
   - name: platforms_4Hz_in_phase
     scenario: ../biped_stand_balance.yaml
     set: {duration: 5, disturbances: [], terrain: {type: platforms, platforms: [{position: [0, -0.1], amplitude: 0.002, frequency: 4, phase: 0}, {position: [0, 0.1], amplitude: 0.002, frequency: 4, phase: 0}]}}
     metric: max_base_tilt
+  - name: platforms_4Hz_in_phase_com
+    scenario: ../biped_stand_balance.yaml
+    set: {duration: 5, disturbances: [], terrain: {type: platforms, platforms: [{position: [0, -0.1], amplitude: 0.002, frequency: 4, phase: 0}, {position: [0, 0.1], amplitude: 0.002, frequency: 4, phase: 0}]}}
+    metric: max_com_displacement
   - name: platforms_8Hz_in_phase
     scenario: ../biped_stand_balance.yaml
     set: {duration: 5, disturbances: [], terrain: {type: platforms, platforms: [{position: [0, -0.1], amplitude: 0.002, frequency: 8, phase: 0}, {position: [0, 0.1], amplitude: 0.002, frequency: 8, phase: 0}]}}
     metric: max_base_tilt
+  - name: platforms_8Hz_in_phase_com
+    scenario: ../biped_stand_balance.yaml
+    set: {duration: 5, disturbances: [], terrain: {type: platforms, platforms: [{position: [0, -0.1], amplitude: 0.002, frequency: 8, phase: 0}, {position: [0, 0.1], amplitude: 0.002, frequency: 8, phase: 0}]}}
+    metric: max_com_displacement
   - name: platforms_1Hz_out_of_phase
     scenario: ../biped_stand_balance.yaml
     set: {duration: 5, disturbances: [], terrain: {type: platforms, platforms: [{position: [0, -0.1], amplitude: 0.002, frequency: 1, phase: 0}, {position: [0, 0.1], amplitude: 0.002, frequency: 1, phase: 3.14159265358979}]}}
     metric: max_base_tilt
+  - name: platforms_1Hz_out_of_phase_com
+    scenario: ../biped_stand_balance.yaml
+    set: {duration: 5, disturbances: [], terrain: {type: platforms, platforms: [{position: [0, -0.1], amplitude: 0.002, frequency: 1, phase: 0}, {position: [0, 0.1], amplitude: 0.002, frequency: 1, phase: 3.14159265358979}]}}
+    metric: max_com_displacement
   - name: platforms_2Hz_out_of_phase
     scenario: ../biped_stand_balance.yaml
     set: {duration: 5, disturbances: [], terrain: {type: platforms, platforms: [{position: [0, -0.1], amplitude: 0.002, frequency: 2, phase: 0}, {position: [0, 0.1], amplitude: 0.002, frequency: 2, phase: 3.14159265358979}]}}
     metric: max_base_tilt
+  - name: platforms_2Hz_out_of_phase_com
+    scenario: ../biped_stand_balance.yaml
+    set: {duration: 5, disturbances: [], terrain: {type: platforms, platforms: [{position: [0, -0.1], amplitude: 0.002, frequency: 2, phase: 0}, {position: [0, 0.1], amplitude: 0.002, frequency: 2, phase: 3.14159265358979}]}}
+    metric: max_com_displacement
   - name: platforms_4Hz_out_of_phase
     scenario: ../biped_stand_balance.yaml
     set: {duration: 5, disturbances: [], terrain: {type: platforms, platforms: [{position: [0, -0.1], amplitude: 0.002, frequency: 4, phase: 0}, {position: [0, 0.1], amplitude: 0.002, frequency: 4, phase: 3.14159265358979}]}}
     metric: max_base_tilt
+  - name: platforms_4Hz_out_of_phase_com
+    scenario: ../biped_stand_balance.yaml
+    set: {duration: 5, disturbances: [], terrain: {type: platforms, platforms: [{position: [0, -0.1], amplitude: 0.002, frequency: 4, phase: 0}, {position: [0, 0.1], amplitude: 0.002, frequency: 4, phase: 3.14159265358979}]}}
+    metric: max_com_displacement
   - name: platforms_8Hz_out_of_phase
     scenario: ../biped_stand_balance.yaml
     set: {duration: 5, disturbances: [], terrain: {type: platforms, platforms: [{position: [0, -0.1], amplitude: 0.002, frequency: 8, phase: 0}, {position: [0, 0.1], amplitude: 0.002, frequency: 8, phase: 3.14159265358979}]}}
     metric: max_base_tilt
+  - name: platforms_8Hz_out_of_phase_com
+    scenario: ../biped_stand_balance.yaml
+    set: {duration: 5, disturbances: [], terrain: {type: platforms, platforms: [{position: [0, -0.1], amplitude: 0.002, frequency: 8, phase: 0}, {position: [0, 0.1], amplitude: 0.002, frequency: 8, phase: 3.14159265358979}]}}
+    metric: max_com_displacement
   - name: floor_tilting_5deg
     scenario: ../biped_stand_balance.yaml
     set: {duration: 7, disturbances: [], terrain: {type: tilting, tilt_axis: 1.5707963267949, tilt_angle: 0.0872664626, tilt_start: 1.0, tilt_duration: 4.0}}
