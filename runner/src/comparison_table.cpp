@@ -142,7 +142,9 @@ std::string markdownTable(const std::vector<ResultRow>& rows, const ExperimentsF
       std::vector<const ResultRow*> cell;
       for (const ResultRow& r : rows)
         if (r.experiment == e.name && r.strategy == s.name) cell.push_back(&r);
-      md += " " + cellSafe(cellText(cell, e)) + " |";
+      md += ' ';
+      md += cellSafe(cellText(cell, e));
+      md += " |";
     }
     md += "\n";
   }
