@@ -28,12 +28,16 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_program.hpp"
 #include "walk/core/error.hpp"
 #include "walk/models/robots.hpp"
 #include "walk/runner/comparison.hpp"
 #include "walk/runner/comparison_table.hpp"
 #include "walk/runner/controllers.hpp"
+#include "walk/runner/walking_controller.hpp"
+#include "walk/runner/walking_score.hpp"
 #include "walk/runner/experiments.hpp"
 #include "walk/runner/run_plan.hpp"
 #include "walk/sim/csv_log.hpp"
@@ -114,6 +118,16 @@ int run(const RunOptions& options) {
     csv_log.emplace(csv, sim.robot().jointNames(), sim.robot().feet(),
                     sim.controller().referenceNames(), scenario.setup.run.log_digits);
   }
+  // A walk is also scored against its plan, from the ground truth (walking_score.hpp).
+  std::optional<walk::runner::WalkingScore> walking;
+  if (const auto* walker = dynamic_cast<const walk::runner::WalkingController*>(&sim.controller())) {
+    const int right = sim.robot().footLink(0), left = sim.robot().footLink(1);
+    walking.emplace(walker->loadedPlan(), sim.robot().linkPose(right), sim.robot().linkPose(left));
+    const double t0 = sim.world().time();
+    sim.setStepObserver([&walking, right, left, t0](walk::sim::Simulation& s) {
+      walking->observe(s.world().time() - t0, s.robot().linkPose(right), s.robot().linkPose(left));
+    });
+  }
   walk::sim::RunResult result;
   {
     ProgressBar bar;
@@ -121,7 +135,27 @@ int run(const RunOptions& options) {
   }
   if (csv_log) csv_log->close();
   std::ofstream out(json);
-  out << walk::sim::summaryJson(scenario, result, log ? csv : "");
+  std::string extra;
+  if (walking) {
+    nlohmann::ordered_json w, footprints = nlohmann::ordered_json::array();
+    for (const auto& f : walking->footprints()) {
+      footprints.push_back({{"step", f.step},
+                            {"foot", f.foot == 0 ? "right" : "left"},
+                            {"time", f.time},
+                            {"position_error", f.position},
+                            {"yaw_error", f.yaw}});
+    }
+    w["steps_planned"] = walking->plannedSteps();
+    w["steps_measured"] = walking->footprints().size();
+    w["max_landing_error"] = walking->maxPositionError();
+    w["max_landing_yaw_error"] = walking->maxYawError();
+    w["final_com_error"] = walking->finalComError(result.final_com);
+    w["footprints"] = footprints;
+    nlohmann::ordered_json e;
+    e["walking"] = w;
+    extra = e.dump();
+  }
+  out << walk::sim::summaryJson(scenario, result, log ? csv : "", extra);
   out.close();
   if (!out) throw walk::Error("cannot write '" + json + "'");
 

@@ -214,7 +214,15 @@ std::vector<ResultRow> runComparison(const RunPlan& plan, int jobs,
       t.done = true;
     } else {
       const double value = *t.bisection->next();
-      const bool survived = summary.survived();
+      const Experiment& searched = plan.file().experiments[t.cell->experiment];
+      bool survived = summary.survived();
+      if (survived && !searched.search->survive.empty()) {
+        survived = searched.search->survive
+                       .evaluate([&](const std::string& field) -> FieldValue {
+                         return summary.field(field);
+                       })
+                       .pass;
+      }
       if (!t.first_summary) t.first_summary = summary;
       t.probes.push_back({value, survived, summary.status(), t.current.shellLine()});
       t.bisection->report(survived);

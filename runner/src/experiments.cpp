@@ -117,6 +117,7 @@ void loadSearch(const ConfigNode& n, Search& s) {
   if ((s.high - s.low) / s.tolerance > kMaxBisectionRatio) {
     n.fail("tolerance", "expected (high - low) / tolerance at most 2^20 (about 22 probes)");
   }
+  if (auto survive = n.optionalChild("survive")) load(*survive, s.survive);
   s.report = Search::Report::Value;
   n.optionalChoice<Search::Report>("report", s.report,
                                    {{"value", Search::Report::Value},

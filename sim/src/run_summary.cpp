@@ -2,10 +2,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "walk/core/error.hpp"
+
 namespace walk::sim {
 
 std::string summaryJson(const Scenario& scenario, const RunResult& r,
-                        const std::string& log_path) {
+                        const std::string& log_path, const std::string& extra_json) {
   nlohmann::ordered_json j;
   j["scenario"] = scenario.path;
   j["name"] = scenario.name;
@@ -54,6 +56,11 @@ std::string summaryJson(const Scenario& scenario, const RunResult& r,
     pushes.push_back(e);
   }
   j["disturbances"] = pushes;
+  if (!extra_json.empty()) {
+    const auto extra = nlohmann::ordered_json::parse(extra_json, nullptr, false);
+    if (!extra.is_object()) throw Error("run summary: extra fields are not a JSON object");
+    for (const auto& [key, value] : extra.items()) j[key] = value;
+  }
   return j.dump(2) + "\n";
 }
 

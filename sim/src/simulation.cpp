@@ -282,6 +282,7 @@ bool Simulation::step(CsvLog* log) {
       }
     }
   }
+  if (observer_) observer_(*this);
   return true;
 }
 

@@ -171,3 +171,41 @@ TEST(ComparisonRuns, FailedRunsStopTheComparison) {
 }
 
 }  // namespace
+
+// A search's `survive` rule: every probe completes and survives, but its scripted score
+// walking.max_landing_error = value / 1000 passes the rule {max: 0.1} only up to 100.
+TEST(ComparisonRuns, SurviveRuleOfASearchDecidesItsProbes) {
+  const fs::path dir = scratch();
+  const fs::path program = script(
+      dir,
+      "err=$(awk \"BEGIN{print ${value:-0} / 1000}\")\n"
+      "echo \"{\\\"status\\\": \\\"completed\\\", \\\"survived\\\": true, \\\"walking\\\": "
+      "{\\\"max_landing_error\\\": $err}}\" > \"$out/biped_push_hold.json\"\n"
+      "exit 0\n");
+  const char* const file = R"(
+seeds: [1]
+strategies:
+  - {name: a, set: {controller.config.kp: 3000}}
+experiments:
+  - name: push
+    scenario: biped_push_hold.yaml
+    search: {key: "disturbances[0].magnitude", low: 0, high: 600, tolerance: 10,
+             survive: {walking.max_landing_error: {max: 0.1}}}
+)";
+  walk::runner::PlanOptions o;
+  o.program = program.string();
+  o.out_dir = (dir / "out").string();
+  o.postures = &posture;
+  const walk::runner::RunPlan p(
+      walk::runner::parseExperiments(file, "survive.yaml",
+                                     std::string(WALK_SOURCE_DIR) + "/sim/scenarios"),
+      o);
+  const auto rows = walk::runner::runComparison(p, 2);
+  ASSERT_EQ(rows.size(), 1u);
+  ASSERT_TRUE(rows[0].searched_value && rows[0].failed_value);
+  EXPECT_LE(*rows[0].searched_value, 100.0);
+  EXPECT_GT(*rows[0].failed_value, 100.0);
+  for (const auto& probe : rows[0].probes) {
+    EXPECT_EQ(probe.survived, probe.value <= 100.0) << probe.value;  // all completed
+  }
+}

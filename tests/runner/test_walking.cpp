@@ -6,10 +6,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "sim/sim_test_support.hpp"
 #include "support/allocation_counter.hpp"
@@ -66,6 +71,29 @@ TEST_P(EveryGenerator, WalksFourStepsOntoThePlan) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Biped, EveryGenerator, ::testing::Values("preview", "dcm"));
+
+TEST(Walking, WalkSimSummaryScoresTheWalk) {
+  // walk-sim's JSON summary carries the same ground-truth score of the walk.
+  namespace fs = std::filesystem;
+  const fs::path out = fs::path(WALK_BINARY_DIR) / "test_walking_summary";
+  fs::remove_all(out);
+  const std::string command = std::string(WALK_BINARY_DIR) + "/bin/walk-sim run " + kScenario +
+                              " --no-log --out " + out.string() +
+                              " --set controller.config.steps=4 --set duration=" +
+                              std::to_string(kFourStepDuration) + " > /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  std::ifstream in(out / "biped_walk.json");
+  const auto j = nlohmann::json::parse(in);
+  const auto& w = j.at("walking");
+  EXPECT_EQ(w.at("steps_planned").get<int>(), 4);
+  ASSERT_EQ(w.at("footprints").size(), 4u);
+  double largest = 0.0;
+  for (const auto& f : w.at("footprints")) largest = std::max(largest, f.at("position_error").get<double>());
+  EXPECT_EQ(w.at("max_landing_error").get<double>(), largest);
+  EXPECT_LT(largest, 0.01);
+  EXPECT_LT(w.at("final_com_error").get<double>(), 0.02);
+  EXPECT_GT(largest, 0.0);
+}
 
 TEST(Walking, UpdateAllocatesNothingWhileWalking) {
   sim::Scenario sc = scenario({"controller.config.steps=4", "duration=4"});

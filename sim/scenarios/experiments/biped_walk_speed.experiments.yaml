@@ -1,8 +1,10 @@
 # The walking speed table of issue 12: for each pattern generator x stabilizer of the `walking`
 # controller, the shortest step time (as the largest cadence, steps per second) that still walks
 # 10 straight steps of 0.2 m, and the longest step that still walks 10 steps at one step per
-# second (double support 20 % of each step). Bisection; a run survives when it completes, does
-# not fall and nothing but the soles touches the ground.
+# second (double support 20 % of each step). Bisection; a probe walks when it survives (completes,
+# does not fall, nothing but the soles touches the ground) and meets issue 12's flat-ground
+# goals, scored from the ground truth in the summary's `walking` fields: every footprint within
+# 1 cm of the plan and the final CoM within 2 cm of the final feet's midpoint.
 #
 #   walk-sim compare sim/scenarios/experiments/biped_walk_speed.experiments.yaml --out results/speed
 seeds: [1]
@@ -19,8 +21,10 @@ experiments:
   - name: largest_cadence_20cm_steps
     scenario: ../biped_walk.yaml
     set: {duration: 16.5, log.rate: 10}
-    search: {key: controller.config.straight.cadence, low: 0.8, high: 4.0, tolerance: 0.05}
+    search: {key: controller.config.straight.cadence, low: 0.8, high: 4.0, tolerance: 0.05,
+             survive: {walking.max_landing_error: {max: 0.01}, walking.final_com_error: {max: 0.02}}}
   - name: longest_step_at_1_step_per_s
     scenario: ../biped_walk.yaml
     set: {duration: 14, log.rate: 10}
-    search: {key: controller.config.straight.step_length, low: 0.05, high: 0.6, tolerance: 0.01}
+    search: {key: controller.config.straight.step_length, low: 0.05, high: 0.6, tolerance: 0.01,
+             survive: {walking.max_landing_error: {max: 0.01}, walking.final_com_error: {max: 0.02}}}

@@ -28,6 +28,8 @@
 ///         report: impulse                   # value | impulse (value x that push's duration)
 ///       bound: capturability                # none | capturability: M omega d beside it
 ///       pass: {impulse: {min: 10}}          # optional; fields value, impulse, bound
+///     (a search may also say `survive: {field: rule}`: a probe survives only if it survived and
+///     meets the rule, e.g. survive: {walking.max_landing_error: {max: 0.01}})
 /// \endcode
 ///
 /// `set` maps scenario key paths, as `walk-sim run --set` takes them ("controller.config.kp",
@@ -84,6 +86,9 @@ struct Search {
   double tolerance = 0.0;   ///< final bracket width (> 0, < high - low)
   Report report = Report::Value;
   int disturbance = -1;     ///< i of disturbances[i].magnitude for Report::Impulse
+  /// What a probe must meet besides `survived` to count as surviving (key survive, a pass rule
+  /// on summary fields, e.g. {walking.max_landing_error: {max: 0.01}}); empty: survived only.
+  PassRule survive;
 };
 
 /// The reference printed beside a search's result.

@@ -23,8 +23,10 @@
 
 namespace walk::sim {
 
-/// The summary as JSON text (pretty-printed, keys in the order above).
+/// The summary as JSON text (pretty-printed, keys in the order above). `extra_json`, if not
+/// empty, is a JSON object whose members are appended at the top level (scores of a program's
+/// own, e.g. walk-sim's `walking`); walk::Error if it is not a JSON object.
 std::string summaryJson(const Scenario& scenario, const RunResult& result,
-                        const std::string& log_path);
+                        const std::string& log_path, const std::string& extra_json = "");
 
 }  // namespace walk::sim

@@ -170,6 +170,12 @@ class Simulation {
   /// the controller).
   const GroundTruth& groundTruth() const { return truth_; }
 
+  /// Called after every step that completed without stopping the run (for scoring that needs
+  /// more than RunResult, e.g. the true foot poses of a walk). Not called from update(); must
+  /// not throw. Set before run().
+  using StepObserver = std::function<void(Simulation&)>;
+  void setStepObserver(StepObserver observer) { observer_ = std::move(observer); }
+
   /// Advances one step (see the file comment). Returns false when the run must stop
   /// (status() tells why). Never throws; logs to `log` if not null.
   bool step(CsvLog* log = nullptr);
@@ -197,6 +203,7 @@ class Simulation {
   Eigen::Vector3d initial_com_ = Eigen::Vector3d::Zero();
   RunResult result_;
   bool stopped_ = false;
+  StepObserver observer_;
   // Scoring accumulators and buffers (sized at construction).
   void score(const Eigen::Vector3d& com, double tilt);
   void finishScores();
