@@ -122,10 +122,14 @@ int run(const RunOptions& options) {
   std::optional<walk::runner::WalkingScore> walking;
   if (const auto* walker = dynamic_cast<const walk::runner::WalkingController*>(&sim.controller())) {
     const int right = sim.robot().footLink(0), left = sim.robot().footLink(1);
-    walking.emplace(walker->loadedPlan(), sim.robot().linkPose(right), sim.robot().linkPose(left));
+    walking.emplace(walker->loadedPlan(), sim.robot().linkPose(right), sim.robot().linkPose(left),
+                    walker->generator().name(), walker->plan().com_height);
     const double t0 = sim.world().time();
     sim.setStepObserver([&walking, right, left, t0](walk::sim::Simulation& s) {
-      walking->observe(s.world().time() - t0, s.robot().linkPose(right), s.robot().linkPose(left));
+      const double t = s.world().time() - t0;
+      walking->observe(t, s.robot().linkPose(right), s.robot().linkPose(left));
+      const auto& truth = s.groundTruth();  // of the last control tick
+      if (truth.zmp_valid) walking->observeZmp(truth.time - t0, truth.zmp.head<2>());
     });
   }
   walk::sim::RunResult result;
@@ -150,6 +154,8 @@ int run(const RunOptions& options) {
     w["max_landing_error"] = walking->maxPositionError();
     w["max_landing_yaw_error"] = walking->maxYawError();
     w["final_com_error"] = walking->finalComError(result.final_com);
+    w["zmp_error_rms"] = walking->zmpErrorRms();
+    w["zmp_error_max"] = walking->zmpErrorMax();
     w["footprints"] = footprints;
     nlohmann::ordered_json e;
     e["walking"] = w;

@@ -18,6 +18,34 @@ WalkingScore::WalkingScore(const FootstepPlan& plan, const Eigen::Isometry3d& ri
   }
 }
 
+WalkingScore::WalkingScore(const FootstepPlan& plan, const Eigen::Isometry3d& right,
+                           const Eigen::Isometry3d& left, const std::string& generator,
+                           double com_height, double settle)
+    : WalkingScore(plan, right, left, settle) {
+  FootstepPlan reference = plan_;
+  reference.com_height = com_height;
+  generator_ = makePatternGenerator(generator, reference);
+  generator_->generate();
+}
+
+WalkingScore::~WalkingScore() = default;
+
+void WalkingScore::observeZmp(double t, const Eigen::Vector2d& zmp) {
+  if (!generator_ || !zmp.allFinite()) return;
+  const WalkingPattern& p = generator_->pattern();
+  const double T = plan_.sample_period;
+  const Eigen::Index n = p.size();
+  const Eigen::Index k = std::clamp<Eigen::Index>(static_cast<Eigen::Index>(std::lround(t / T)), 0, n - 1);
+  const double e = (zmp - p.zmp.col(k)).norm();
+  zmp_sum_sq_ += e * e;
+  zmp_max_ = std::max(zmp_max_, e);
+  ++zmp_samples_;
+}
+
+double WalkingScore::zmpErrorRms() const {
+  return zmp_samples_ > 0 ? std::sqrt(zmp_sum_sq_ / static_cast<double>(zmp_samples_)) : 0.0;
+}
+
 void WalkingScore::observe(double t, const Eigen::Isometry3d& right, const Eigen::Isometry3d& left) {
   while (next_ < measure_at_.size() && t >= measure_at_[next_]) {
     const Footstep& step = plan_.steps[next_];

@@ -93,6 +93,12 @@ TEST(Walking, WalkSimSummaryScoresTheWalk) {
   EXPECT_LT(largest, 0.01);
   EXPECT_LT(w.at("final_com_error").get<double>(), 0.02);
   EXPECT_GT(largest, 0.0);
+  // The measured ZMP against the pattern's: sampled, positive, rms below max, and within a sole
+  // length (0.19 m) of the reference at worst.
+  const double rms = w.at("zmp_error_rms").get<double>(), max = w.at("zmp_error_max").get<double>();
+  EXPECT_GT(rms, 0.0);
+  EXPECT_LE(rms, max);
+  EXPECT_LT(max, 0.19);
 }
 
 TEST(Walking, UpdateAllocatesNothingWhileWalking) {

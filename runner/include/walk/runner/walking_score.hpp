@@ -5,15 +5,21 @@
 /// footprint is measured where the foot truly stands `settle` seconds after its planned landing
 /// (the end of its swing phase, step_schedule.hpp):
 ///   landing error = |p_true - p_plan| (horizontal) and |yaw_true - yaw_plan| (wrapped),
-///   final CoM error = |c_true(T) - m| (horizontal), m the midpoint of the plan's final feet.
+///   final CoM error = |c_true(T) - m| (horizontal), m the midpoint of the plan's final feet;
+/// and, when built with a pattern generator, the ZMP error |p - p_ref| of the ZMP measured by
+/// the foot sensors at the true sole poses (GroundTruth::zmp) against the ZMP of the pattern's
+/// CoM motion at the same time (the stabilizer's reference), rms and max over the walk.
 /// For tests and run summaries; never given to a controller.
 
+#include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include "walk/planners/footstep_plan.hpp"
+#include "walk/planners/pattern_generator.hpp"
 #include "walk/planners/step_schedule.hpp"
 
 namespace walk::runner {
@@ -32,6 +38,18 @@ class WalkingScore {
   /// (the schedule does not depend on it); settle [s] after each landing.
   WalkingScore(const FootstepPlan& plan, const Eigen::Isometry3d& right,
                const Eigen::Isometry3d& left, double settle = 0.1);
+  /// As above, and the ZMP score against the pattern of `generator` ("preview", "dcm") for the
+  /// plan at CoM height com_height (the controller's). Throws walk::Error for a bad generator.
+  WalkingScore(const FootstepPlan& plan, const Eigen::Isometry3d& right,
+               const Eigen::Isometry3d& left, const std::string& generator, double com_height,
+               double settle = 0.1);
+  ~WalkingScore();
+  /// Adds the measured ZMP (world x-y) at time t to the ZMP score (no-op without a generator).
+  void observeZmp(double t, const Eigen::Vector2d& zmp);
+  /// ZMP error rms and max [m] (0 without samples), and the number of samples.
+  double zmpErrorRms() const;
+  double zmpErrorMax() const { return zmp_max_; }
+  long zmpSamples() const { return zmp_samples_; }
   /// Call every step with the time since the walk started and the true sole poses.
   void observe(double t, const Eigen::Isometry3d& right, const Eigen::Isometry3d& left);
   /// The footprints measured so far (in landing order).
@@ -52,6 +70,9 @@ class WalkingScore {
   std::vector<double> measure_at_;  ///< per plan step
   std::vector<FootprintError> footprints_;
   std::size_t next_ = 0;
+  std::unique_ptr<PatternGenerator> generator_;
+  double zmp_sum_sq_ = 0.0, zmp_max_ = 0.0;
+  long zmp_samples_ = 0;
 };
 
 }  // namespace walk::runner
