@@ -15,6 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/csv_reader.hpp"
+
 #include "support/program_run.hpp"
 
 namespace {
@@ -52,37 +54,7 @@ std::string experiments(const std::string& soft_gains = "kp: 300, kd: 10") {
          "    bound: capturability\n";
 }
 
-std::vector<std::vector<std::string>> readCsv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows(1);
-  std::string field;
-  bool quoted = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
-        field += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        field += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      rows.back().push_back(field);
-      field.clear();
-    } else if (c == '\n') {
-      rows.back().push_back(field);
-      field.clear();
-      rows.emplace_back();
-    } else {
-      field += c;
-    }
-  }
-  if (rows.back().empty()) rows.pop_back();
-  return rows;
-}
+using walk::test::readCsv;
 
 // The value after `option` in a shell command line of plain words.
 std::string optionValue(const std::string& command, const std::string& option) {

@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/csv_reader.hpp"
+
 #include "walk/runner/comparison_table.hpp"
 
 namespace {
@@ -163,38 +165,7 @@ TEST(ComparisonTable, MarkdownCellsAggregateTheSeeds) {
   EXPECT_NE(md.find("capturability"), std::string::npos) << md;
 }
 
-// RFC 4180 reader for the test.
-std::vector<std::vector<std::string>> readCsv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows(1);
-  std::string field;
-  bool quoted = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
-        field += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        field += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      rows.back().push_back(field);
-      field.clear();
-    } else if (c == '\n') {
-      rows.back().push_back(field);
-      field.clear();
-      rows.emplace_back();
-    } else {
-      field += c;
-    }
-  }
-  if (rows.back().empty()) rows.pop_back();
-  return rows;
-}
+using walk::test::readCsv;
 
 TEST(ComparisonTable, CsvReadsBackToTheRows) {
   const auto all = rows();
