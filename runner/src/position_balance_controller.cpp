@@ -119,12 +119,9 @@ sim::ControlStatus PositionBalanceController::update(const sim::SensorData& sens
     return fail(describe(output_.failure));
   }
   const ObservedState& s = observer_->state();
-  Eigen::Vector3d com = output_.com_position;
-  if (stabilizer_->command() == StabilizerCommand::Zmp) {
-    com.head<2>() = com_target_.update(s.com.head<2>(), s.com_velocity.head<2>(), output_.cmp,
-                                       s.omega, Eigen::Vector2d::Zero(), dt_);
-    com.z() = input_.reference.com_position.z();
-  }
+  const Eigen::Vector3d com =
+      com_target_.comTarget(stabilizer_->command(), output_, s.com.head<2>(),
+                            s.com_velocity.head<2>(), s.omega, input_.reference.com_position.z(), dt_);
   if (feet_admittance_) {
     feet_admittance_->update(output_.zmp, s.feet, s.soles, sole_size_, s.foot_count, dt_);
     for (std::size_t k = 0; k < feet_.size(); ++k) {

@@ -79,6 +79,14 @@ std::unique_ptr<Stabilizer> makePositionStabilizer(const PositionStabilizerConfi
   }
 }
 
+Eigen::Vector3d LipmComTarget::comTarget(StabilizerCommand command, const StabilizerOutput& output,
+                                         const Eigen::Vector2d& c, const Eigen::Vector2d& c_dot,
+                                         double omega, double height, double dt) {
+  if (command != StabilizerCommand::Zmp) return output.com_position;
+  const Eigen::Vector2d& xy = update(c, c_dot, output.cmp, omega, Eigen::Vector2d::Zero(), dt);
+  return Eigen::Vector3d(xy.x(), xy.y(), height);
+}
+
 const Eigen::Vector2d& LipmComTarget::update(const Eigen::Vector2d& c, const Eigen::Vector2d& c_dot,
                                              const Eigen::Vector2d& cmp, double omega,
                                              const Eigen::Vector2d& reference_acceleration,

@@ -234,12 +234,9 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
   if (stabilizer_->update(input_, output_) != StabilizerStatus::Ok) {
     return fail(describe(output_.failure));
   }
-  Eigen::Vector3d com = output_.com_position;
-  if (stabilizer_->command() == StabilizerCommand::Zmp) {
-    com.head<2>() = com_target_.update(s.com.head<2>(), s.com_velocity.head<2>(), output_.cmp,
-                                       s.omega, Eigen::Vector2d::Zero(), dt_);
-    com.z() = input_.reference.com_position.z();
-  }
+  const Eigen::Vector3d com =
+      com_target_.comTarget(stabilizer_->command(), output_, s.com.head<2>(),
+                            s.com_velocity.head<2>(), s.omega, input_.reference.com_position.z(), dt_);
   if (feet_admittance_) {
     feet_admittance_->update(output_.zmp, s.feet, s.soles, sole_size_, 2, dt_);
   }

@@ -69,6 +69,12 @@ class LipmComTarget {
   const Eigen::Vector2d& update(const Eigen::Vector2d& c, const Eigen::Vector2d& c_dot,
                                 const Eigen::Vector2d& cmp, double omega,
                                 const Eigen::Vector2d& reference_acceleration, double dt);
+  /// The whole-body IK's CoM target of a tick: the stabilizer's CoM (output.com_position) for a
+  /// ComPosition command; for a Zmp command this target driven by output.cmp (update() with no
+  /// reference acceleration) at the height `height`.
+  Eigen::Vector3d comTarget(StabilizerCommand command, const StabilizerOutput& output,
+                            const Eigen::Vector2d& c, const Eigen::Vector2d& c_dot, double omega,
+                            double height, double dt);
   const Eigen::Vector2d& position() const { return position_; }
   const Eigen::Vector2d& velocity() const { return velocity_; }
 
