@@ -163,6 +163,46 @@ TEST(FloatingBaseEstimator, ContactTrustFollowsTheForceRampOrTheSchedule) {
   EXPECT_EQ(scheduled.update(s4.input, 1e-3), EstimatorStatus::Failed) << "no schedule";
 }
 
+TEST(FloatingBaseEstimator, GivenContactTrustIsUsedAndOutOfRangeTrustFails) {
+  // ContactSource::Trust: the caller's per-foot trust is the filter's c_i, and a trust of 1 or 0
+  // gives exactly the estimate of the schedule true or false.
+  const std::string quadruped = robots::quadrupedUrdfPath();
+  const auto model = RobotModel::fromUrdfFile(quadruped);
+  FloatingBaseEstimatorConfig config;
+  config.foot_contact_height = robots::kQuadrupedFootRadius;
+  config.contact_source = ContactSource::Trust;
+  FloatingBaseEstimator trusted(model, config);
+  config.contact_source = ContactSource::Schedule;
+  FloatingBaseEstimator scheduled(model, config);
+  StandingSample s(model, *robots::shippedNominalPosture(quadruped), 4);
+  std::array<double, 4> trust = {1.0, 0.25, 0.0, 1.0};
+  s.input.contact_trust = trust;
+  const std::array<bool, 4> plan = {true, false, false, true};
+  s.input.contact_schedule = plan;
+  ASSERT_EQ(trusted.reset(s.input), EstimatorStatus::Ok);
+  EXPECT_EQ(trusted.estimate().contact, Eigen::Vector4d(1, 0.25, 0, 1));
+  trust[1] = 0.0;
+  ASSERT_EQ(scheduled.reset(s.input), EstimatorStatus::Ok);
+  s.input.accel = Eigen::Vector3d(0.3, -0.2, kG + 0.5);  // a moving base: the filters respond
+  for (int k = 0; k < 200; ++k) {
+    ASSERT_EQ(trusted.update(s.input, 1e-3), EstimatorStatus::Ok);
+    ASSERT_EQ(scheduled.update(s.input, 1e-3), EstimatorStatus::Ok);
+  }
+  EXPECT_GT(trusted.estimate().velocity.norm(), 1e-3);
+  EXPECT_LT((trusted.estimate().position - scheduled.estimate().position).norm(), 1e-12);
+  EXPECT_LT((trusted.estimate().velocity - scheduled.estimate().velocity).norm(), 1e-12);
+  for (const double bad : {-0.1, 1.5, std::nan("")}) {
+    trust[2] = bad;
+    EXPECT_EQ(trusted.update(s.input, 1e-3), EstimatorStatus::Failed) << bad;
+  }
+  trust[2] = 0.0;
+  s.input.contact_trust = {};
+  EXPECT_EQ(trusted.update(s.input, 1e-3), EstimatorStatus::Failed) << "no trust";
+  FloatingBaseEstimatorConfig loaded;
+  loadConfig(ConfigFile::parse("contact_source: trust\n", "estimator.yaml").root(), loaded);
+  EXPECT_EQ(loaded.contact_source, ContactSource::Trust);
+}
+
 TEST(FloatingBaseEstimator, NaNOrMissingInputFailsAndKeepsTheLastGoodEstimate) {
   const std::string urdf = robots::bipedUrdfPath();
   const auto model = RobotModel::fromUrdfFile(urdf);

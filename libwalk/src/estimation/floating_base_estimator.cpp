@@ -14,7 +14,9 @@ void load(const ConfigNode& node, FloatingBaseEstimatorConfig& config) {
   node.optional("feet", config.feet);
   node.optionalChoice<ContactSource>(
       "contact_source", config.contact_source,
-      {{"force", ContactSource::Force}, {"schedule", ContactSource::Schedule}});
+      {{"force", ContactSource::Force},
+       {"schedule", ContactSource::Schedule},
+       {"trust", ContactSource::Trust}});
   node.optional("contact_force_min", config.contact_force_min, NumberCheck::nonNegative());
   node.optional("contact_force_full", config.contact_force_full, NumberCheck::positive());
   if (!(config.contact_force_full > config.contact_force_min)) {
@@ -101,6 +103,11 @@ bool FloatingBaseEstimator::inputValid(const EstimatorInput& in) const {
     for (const Eigen::Vector3d& f : in.foot_forces) {
       if (!f.allFinite()) return false;
     }
+  } else if (config_.contact_source == ContactSource::Trust) {
+    if (in.contact_trust.size() != n) return false;
+    for (const double c : in.contact_trust) {
+      if (!(c >= 0.0 && c <= 1.0)) return false;  // also rejects NaN
+    }
   } else if (in.contact_schedule.size() != n) {
     return false;
   }
@@ -128,6 +135,8 @@ void FloatingBaseEstimator::legKinematics(const EstimatorInput& in,
     if (config_.contact_source == ContactSource::Force) {
       const double normal = (foot.linear() * in.foot_forces[i]).z();
       trust_(c) = std::clamp((normal - config_.contact_force_min) / ramp, 0.0, 1.0);
+    } else if (config_.contact_source == ContactSource::Trust) {
+      trust_(c) = in.contact_trust[i];
     } else {
       trust_(c) = in.contact_schedule[i] ? 1.0 : 0.0;
     }

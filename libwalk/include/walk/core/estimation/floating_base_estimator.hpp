@@ -16,7 +16,9 @@
 ///      v_i = -(omega x r_i + J_i,q qd).
 ///   3. Contact trust c_i in [0, 1]: from the force, the normal component (R R_foot f_i).z
 ///      ramped linearly from contact_force_min (0) to contact_force_full (1); or the schedule
-///      (1 planned stance, 0 swing).
+///      (1 planned stance, 0 swing); or given by the caller per sample (ContactSource::Trust:
+///      MIT's trust that follows the contact phase, ramping in after touch-down and out before
+///      lift-off).
 ///   4. Kalman filter with u = R_I a + (0, 0, -g), the r_i, v_i and the height of a foot in
 ///      contact, foot_contact_height (the foot frame origin above a flat ground at z = 0).
 /// Quantities of the base refer to the origin of the base link frame (the IMU's lever arm to
@@ -43,6 +45,7 @@ class ConfigNode;
 enum class ContactSource {
   Force,     ///< the foot's force sensor (normal force ramp)
   Schedule,  ///< the planned contact schedule
+  Trust,     ///< a trust in [0, 1] per foot given with each sample (EstimatorInput::contact_trust)
 };
 
 /// Configuration of the FloatingBaseEstimator.
@@ -51,7 +54,7 @@ struct FloatingBaseEstimatorConfig {
   std::string imu_frame = "imu";
   /// Foot frames (URDF links), in the order of the force sensors; empty: the model's legs.
   std::vector<std::string> feet;
-  /// Contact trust source (key `contact_source`: force | schedule).
+  /// Contact trust source (key `contact_source`: force | schedule | trust).
   ContactSource contact_source = ContactSource::Force;
   /// Normal force below which a foot is in swing [N] (>= 0).
   double contact_force_min = 5.0;
@@ -82,6 +85,8 @@ struct EstimatorInput {
   std::span<const Eigen::Vector3d> foot_forces = {};
   /// Planned contact of each foot (ContactSource::Schedule; feet order).
   std::span<const bool> contact_schedule = {};
+  /// Contact trust of each foot in [0, 1] (ContactSource::Trust; feet order).
+  std::span<const double> contact_trust = {};
 };
 
 /// The estimate after an update (world frame, base link origin).
