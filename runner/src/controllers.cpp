@@ -2,6 +2,7 @@
 
 #include "walk/core/config/config_node.hpp"
 #include "walk/runner/position_balance_controller.hpp"
+#include "walk/runner/quadruped_mpc_controller.hpp"
 #include "walk/runner/walking_controller.hpp"
 #include "walk/runner/torque_balance_controller.hpp"
 
@@ -22,6 +23,11 @@ void addControllers(sim::ControllerRegistry& registry) {
     TorqueBalanceConfig c;
     if (!config.isNull()) load(config, c);
     return std::make_unique<TorqueBalanceController>(c);
+  });
+  registry.add("quadruped_mpc", [](const ConfigNode& config) -> std::unique_ptr<sim::Controller> {
+    QuadrupedMpcConfig c;
+    if (!config.isNull()) load(config, c);
+    return std::make_unique<QuadrupedMpcController>(c);
   });
 }
 

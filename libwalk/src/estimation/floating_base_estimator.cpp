@@ -130,7 +130,11 @@ void FloatingBaseEstimator::legKinematics(const EstimatorInput& in,
     const Eigen::Index c = static_cast<Eigen::Index>(i);
     const Eigen::Isometry3d foot = framePose(*model_, data_, feet_[i]);
     relative_.col(c) = foot.translation();
-    frameJacobian(*model_, data_, feet_[i], jacobian_);
+    // The velocity of the material point touching the ground (foot_contact_height below the
+    // frame origin): zero in stance even while a round foot rolls, which its centre does not.
+    const Eigen::Vector3d contact_point =
+        foot.linear().transpose() * Eigen::Vector3d(0.0, 0.0, -config_.foot_contact_height);
+    frameJacobian(*model_, data_, feet_[i], jacobian_, contact_point);
     kinematic_velocity_.col(c).noalias() = -(jacobian_.topRows<3>() * qd_full_);
     if (config_.contact_source == ContactSource::Force) {
       const double normal = (foot.linear() * in.foot_forces[i]).z();

@@ -13,7 +13,10 @@
 ///   2. Forward kinematics at the base pose (R, 0) and q: r_i = p_i - p_b, the foot frame
 ///      origin relative to the base origin (world axes), and its velocity relative to the base
 ///      J_i [0; omega; qd] = omega x r_i + J_i,q qd; the kinematic base velocity of foot i is
-///      v_i = -(omega x r_i + J_i,q qd).
+///      v_i = -(omega x r_c + J_c,q qd), taken at the material point c of the foot
+///      foot_contact_height below the frame origin (world z), the one that touches the ground
+///      and stays at rest in stance: a round foot rolls, and its centre moves by radius x the
+///      shank's rotation (6 mm per trot stance on the shipped quadruped).
 ///   3. Contact trust c_i in [0, 1]: from the force, the normal component (R R_foot f_i).z
 ///      ramped linearly from contact_force_min (0) to contact_force_full (1); or the schedule
 ///      (1 planned stance, 0 swing); or given by the caller per sample (ContactSource::Trust:
