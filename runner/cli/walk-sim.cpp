@@ -38,6 +38,8 @@
 #include "walk/runner/controllers.hpp"
 #include "walk/runner/walking_controller.hpp"
 #include "walk/runner/walking_score.hpp"
+#include "walk/runner/quadruped_mpc_controller.hpp"
+#include "walk/runner/quadruped_score.hpp"
 #include "walk/runner/experiments.hpp"
 #include "walk/runner/run_plan.hpp"
 #include "walk/sim/csv_log.hpp"
@@ -132,6 +134,17 @@ int run(const RunOptions& options) {
       if (truth.zmp_valid) walking->observeZmp(truth.time - t0, truth.zmp.head<2>());
     });
   }
+  // A quadruped run is scored against its command schedule (quadruped_score.hpp).
+  std::optional<walk::runner::QuadrupedScore> quadruped;
+  if (const auto* q = dynamic_cast<const walk::runner::QuadrupedMpcController*>(&sim.controller())) {
+    quadruped.emplace(q->config().commands, scenario.setup.run.duration, 1.0,
+                      q->config().observer.estimator.foot_contact_height);
+    const double t0 = sim.world().time();
+    const double h = scenario.setup.world.time_step;
+    sim.setStepObserver([&quadruped, t0, h](walk::sim::Simulation& s) {
+      quadruped->observe(s.world().time() - t0, h, s.robot());
+    });
+  }
   walk::sim::RunResult result;
   {
     ProgressBar bar;
@@ -159,6 +172,33 @@ int run(const RunOptions& options) {
     w["footprints"] = footprints;
     nlohmann::ordered_json e;
     e["walking"] = w;
+    extra = e.dump();
+  }
+  if (quadruped) {
+    nlohmann::ordered_json qj, segments = nlohmann::ordered_json::array();
+    for (const auto& g : quadruped->segments()) {
+      segments.push_back({{"from", g.from},
+                          {"to", g.to},
+                          {"commanded", {g.commanded.x(), g.commanded.y(), g.commanded.z()}},
+                          {"measured", {g.measured.x(), g.measured.y(), g.measured.z()}},
+                          {"velocity_error", g.velocity_error},
+                          {"yaw_rate_error", g.yaw_rate_error}});
+    }
+    qj["max_velocity_error"] = quadruped->maxVelocityError();
+    qj["max_yaw_rate_error"] = quadruped->maxYawRateError();
+    qj["height_error_rms"] = quadruped->heightErrorRms();
+    qj["roll_rms"] = quadruped->rollRms();
+    qj["pitch_rms"] = quadruped->pitchRms();
+    qj["max_tilt"] = quadruped->maxTilt();
+    qj["mean_slip"] = quadruped->meanSlip();
+    qj["max_slip"] = quadruped->maxSlip();
+    qj["stances"] = quadruped->stances();
+    qj["distance"] = quadruped->distance();
+    qj["cost_of_transport"] = quadruped->costOfTransport();
+    qj["segments"] = segments;
+    nlohmann::ordered_json e = extra.empty() ? nlohmann::ordered_json::object()
+                                             : nlohmann::ordered_json::parse(extra);
+    e["quadruped"] = qj;
     extra = e.dump();
   }
   out << walk::sim::summaryJson(scenario, result, log ? csv : "", extra);

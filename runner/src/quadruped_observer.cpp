@@ -76,7 +76,10 @@ QuadrupedObserver::QuadrupedObserver(const RobotModel& model,
 
 EstimatorStatus QuadrupedObserver::reset(const sim::SensorData& sensors) {
   if (sensors.feet.size() != forces_.size()) return EstimatorStatus::Failed;
-  for (std::size_t i = 0; i < forces_.size(); ++i) forces_[i] = sensors.feet[i].force;
+  for (std::size_t i = 0; i < forces_.size(); ++i) {
+    if (!sensors.feet[i].force.allFinite()) return EstimatorStatus::Failed;
+    forces_[i] = sensors.feet[i].force;
+  }
   EstimatorInput in;
   in.q = {sensors.q.data(), static_cast<std::size_t>(sensors.q.size())};
   in.qd = {sensors.qd.data(), static_cast<std::size_t>(sensors.qd.size())};
@@ -93,7 +96,11 @@ EstimatorStatus QuadrupedObserver::reset(const sim::SensorData& sensors) {
 EstimatorStatus QuadrupedObserver::update(const sim::SensorData& sensors, double dt,
                                           std::span<const double> trust) {
   if (sensors.feet.size() != forces_.size()) return EstimatorStatus::Failed;
-  for (std::size_t i = 0; i < forces_.size(); ++i) forces_[i] = sensors.feet[i].force;
+  for (std::size_t i = 0; i < forces_.size(); ++i) {
+    // The touch-down detection reads every foot sensor, whatever the estimator's trust source.
+    if (!sensors.feet[i].force.allFinite()) return EstimatorStatus::Failed;
+    forces_[i] = sensors.feet[i].force;
+  }
   EstimatorInput in;
   in.q = {sensors.q.data(), static_cast<std::size_t>(sensors.q.size())};
   in.qd = {sensors.qd.data(), static_cast<std::size_t>(sensors.qd.size())};

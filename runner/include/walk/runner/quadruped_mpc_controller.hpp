@@ -114,6 +114,7 @@ class QuadrupedMpcController final : public sim::Controller {
   const Eigen::VectorXd& references() const override { return references_; }
   std::string failureMessage() const override { return failure_; }
 
+  const QuadrupedMpcConfig& config() const { return config_; }
   const QuadrupedObserver& observer() const { return *observer_; }
   const GaitScheduler& scheduler() const { return scheduler_; }
   const ConvexMpc& mpc() const { return *mpc_; }
