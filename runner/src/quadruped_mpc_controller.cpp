@@ -60,14 +60,16 @@ void load(const ConfigNode& node, QuadrupedMpcConfig& config) {
     m->optional("f_min", c.f_min, NumberCheck::between(0.0, 1e5));
     m->optional("f_max", c.f_max, NumberCheck::between(1e-3, 1e5));
     if (!(c.f_max > c.f_min)) m->fail("f_max", "expected f_max > f_min");
+    m->optional("swing_leg_coupling", config.swing_leg_coupling, NumberCheck::between(0.0, 1.0));
     if (const auto i = m->optionalChild("inertia")) {
       if (i->isSequence()) {
         Eigen::Vector3d d;
         i->read(d, NumberCheck::between(1e-6, 1e3));
         config.mpc_inertia = d;
       } else {
-        const std::size_t k = i->readChoice({"base", "robot"});
-        config.mpc_inertia_source = k == 0 ? MpcInertia::Base : MpcInertia::Robot;
+        const std::size_t k = i->readChoice({"gait", "base", "robot"});
+        config.mpc_inertia_source =
+            k == 0 ? MpcInertia::Gait : (k == 1 ? MpcInertia::Base : MpcInertia::Robot);
         config.mpc_inertia.reset();
       }
     }
@@ -140,25 +142,70 @@ void QuadrupedMpcController::reset(const sim::ControllerContext& context,
     throw Error("controller.config.mpc.dt: " + std::to_string(config_.mpc.dt) +
                 " s is not a whole number of control periods (" + std::to_string(dt_) + " s)");
   }
-  ConvexMpcConfig mc = config_.mpc;
-  mc.body = singleRigidBodyFromRobot(*model_, sensors.q);
-  if (config_.mpc_inertia) {
-    mc.body.inertia = config_.mpc_inertia->asDiagonal();
-  } else if (config_.mpc_inertia_source == MpcInertia::Base) {
+  // The MPC's body: the robot's mass, and an inertia per gait (mpc_inertia_source).
+  const SingleRigidBodyConfig robot = singleRigidBodyFromRobot(*model_, sensors.q);
+  Eigen::Matrix3d base_inertia;
+  std::array<Eigen::Matrix3d, kQuadrupedLegs> leg_inertia{};
+  {
     // The base body's own inertia about the whole-body CoM (parallel axes), base axes.
     RobotData nominal(*model_);
     forwardKinematics(*model_, nominal, Eigen::Isometry3d::Identity(), sensors.q);
     const Eigen::Vector3d com = centerOfMass(*model_, nominal);
     const Body& base = model_->bodies().front();
     const Eigen::Vector3d d = base.com - com;
-    mc.body.inertia = base.inertia + base.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() -
-                                                  d * d.transpose());
+    base_inertia = base.inertia + base.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() -
+                                               d * d.transpose());
+    // Each leg as a point mass at its CoM (the subtree of its first joint's body).
+    for (int i = 0; i < kQuadrupedLegs; ++i) {
+      const int body = model_->jointBody(observer_->legJoints(i)[0]);
+      const auto b = static_cast<std::size_t>(body);
+      const Eigen::Vector3d r = nominal.subtree_com[b] - com;
+      leg_inertia[static_cast<std::size_t>(i)] =
+          nominal.subtree_mass[b] *
+          (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+    }
   }
-  try {
-    mpc_ = std::make_unique<ConvexMpc>(mc);
-  } catch (const Error& e) {
-    throw Error(std::string("controller.config.mpc: ") + e.what());
+  gaits_.clear();
+  for (const QuadrupedCommand& c : config_.commands.commands()) {
+    gaits_.push_back(namedGait(c.gait, config_.mpc.dt));
   }
+  mpcs_.clear();
+  for (const Gait& g : gaits_) {
+    ConvexMpcConfig mc = config_.mpc;
+    mc.body = robot;
+    if (config_.mpc_inertia) {
+      mc.body.inertia = config_.mpc_inertia->asDiagonal();
+    } else if (config_.mpc_inertia_source == MpcInertia::Base) {
+      mc.body.inertia = base_inertia;
+    } else if (config_.mpc_inertia_source == MpcInertia::Gait) {
+      // Leg i counts by the fraction of the contact time (some foot in stance: when forces
+      // act) that it swings.
+      std::array<double, kQuadrupedLegs> swing{};
+      int supported = 0;
+      for (int k = 0; k < g.segments; ++k) {
+        const double t = (k + 0.5) * g.segment_duration;
+        bool any = false;
+        for (int i = 0; i < kQuadrupedLegs; ++i) any = any || g.inStance(i, t);
+        if (!any) continue;
+        ++supported;
+        for (int i = 0; i < kQuadrupedLegs; ++i) {
+          if (!g.inStance(i, t)) swing[static_cast<std::size_t>(i)] += 1.0;
+        }
+      }
+      mc.body.inertia = base_inertia;
+      const Eigen::Matrix3d c = config_.swing_leg_coupling.cwiseSqrt().asDiagonal();
+      for (int i = 0; i < kQuadrupedLegs; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        if (supported > 0) mc.body.inertia += swing[k] / supported * (c * leg_inertia[k] * c);
+      }
+    }
+    try {
+      mpcs_.push_back(std::make_unique<ConvexMpc>(mc));
+    } catch (const Error& e) {
+      throw Error(std::string("controller.config.mpc: ") + e.what());
+    }
+  }
+  mpc_ = mpcs_.front().get();
   problem_ = mpc_->makeProblem();
   solution_ = mpc_->makeSolution();
 
@@ -179,10 +226,6 @@ void QuadrupedMpcController::reset(const sim::ControllerContext& context,
     throw Error(std::string("controller.config: ") + e.what());
   }
 
-  gaits_.clear();
-  for (const QuadrupedCommand& c : config_.commands.commands()) {
-    gaits_.push_back(namedGait(c.gait, config_.mpc.dt));
-  }
   scheduler_ = GaitScheduler(gaits_.front());
   velocity_cmd_.setZero();
   yaw_rate_cmd_ = 0.0;
@@ -244,6 +287,13 @@ void QuadrupedMpcController::fitGround() {
 }
 
 void QuadrupedMpcController::solveMpc() {
+  // The MPC of the gait running now (a requested gait starts at a cycle boundary).
+  for (std::size_t g = 0; g < gaits_.size(); ++g) {
+    if (gaits_[g].name == scheduler_.gait().name) {
+      mpc_ = mpcs_[g].get();
+      break;
+    }
+  }
   const QuadrupedState& s = observer_->state();
   problem_.state << s.rpy, s.com, s.angular_velocity, s.com_velocity;
   const QuadrupedCommand& c = config_.commands.at(tick_ * dt_);

@@ -58,7 +58,7 @@
 namespace walk::runner {
 
 /// Where the MPC's body inertia comes from (QuadrupedMpcConfig::mpc_inertia_source).
-enum class MpcInertia { Base, Robot };
+enum class MpcInertia { Gait, Base, Robot };
 
 /// Configuration of `quadruped_mpc` (scenario key controller.config; every key optional).
 struct QuadrupedMpcConfig {
@@ -67,16 +67,24 @@ struct QuadrupedMpcConfig {
   /// Key `mpc`: horizon, dt, state_weights (12), force_weight, mu, f_min, f_max. The body's
   /// mass and inertia come from the model at the starting posture.
   ConvexMpcConfig mpc = defaultMpc();
-  /// Key `mpc.inertia`: the rotational inertia of the MPC's single rigid body, `base` (the base
-  /// link's own, about the whole-body CoM), `robot` (the composite inertia of the whole robot
-  /// at the starting posture) or [Ixx, Iyy, Izz] (principal, base axes) [kg m^2]. The default is
-  /// `base`: with the stance feet pinned and the legs torque-controlled the legs do not turn
-  /// with the base, so the base is what the contact torques turn. The shipped quadruped carries
-  /// 63 % of its mass in the legs, and its composite inertia (0.091, 0.29, 0.31) is 17x the
-  /// base's in roll: an MPC planning with it asks for 3 to 17 times the torque the body needs,
-  /// and the roll then diverges in a two-solve (60 ms) oscillation while standing (measured:
-  /// stands with base, falls at 1.6 s with robot). The mass m is the whole robot's either way.
-  MpcInertia mpc_inertia_source = MpcInertia::Base;
+  /// Key `mpc.inertia`: the rotational inertia of the MPC's single rigid body: `gait`, `base`
+  /// (the base link's own, about the whole-body CoM), `robot` (the composite inertia of the
+  /// whole robot at the starting posture) or [Ixx, Iyy, Izz] (principal, base axes) [kg m^2].
+  /// Why not `robot`: the legs are torque-controlled, a stance leg's foot is pinned and the leg
+  /// does not turn with the base, and a swing leg is held to it only by its swing servo. The
+  /// shipped quadruped carries 63 % of its mass in the legs, and its composite inertia (0.091,
+  /// 0.29, 0.31) is 17x the base's in roll: an MPC planning with it asks for several times the
+  /// torque the body needs, and the roll diverges in a two-solve (60 ms) oscillation even
+  /// standing (measured: falls at 1.6 s). The default `gait` builds one MPC per commanded gait
+  /// with I = I_base + sum_i s_i C^(1/2) I_i C^(1/2): I_i leg i as a point mass at its CoM about
+  /// the whole-body CoM, s_i the fraction of the gait's supported time (some foot in stance:
+  /// when contact forces act) that leg i swings, C = diag(swing_leg_coupling). Measured, each
+  /// gait at 0.5 and 1 m/s for 4 s: `base` trots, walks, paces and pronks but bounds and gallops
+  /// fall; `gait` with full coupling (1, 1, 1) does all six but paces rolled 0.8 rad; with the
+  /// default coupling all six hold, tilting at most 0.07-0.54 rad. The mass is the robot's.
+  MpcInertia mpc_inertia_source = MpcInertia::Gait;
+  /// Key `mpc.swing_leg_coupling` [roll, pitch, yaw] in [0, 1] (see mpc_inertia_source).
+  Eigen::Vector3d swing_leg_coupling = Eigen::Vector3d(0.2, 1.0, 1.0);
   std::optional<Eigen::Vector3d> mpc_inertia;
   /// Key `commands` (quadruped_command.hpp).
   QuadrupedCommandSchedule commands;
@@ -117,6 +125,7 @@ class QuadrupedMpcController final : public sim::Controller {
   const QuadrupedMpcConfig& config() const { return config_; }
   const QuadrupedObserver& observer() const { return *observer_; }
   const GaitScheduler& scheduler() const { return scheduler_; }
+  /// The MPC of the current gait.
   const ConvexMpc& mpc() const { return *mpc_; }
   const ConvexMpcSolution& lastSolution() const { return solution_; }
   /// Number of MPC solves so far, and of those that did not return Solved.
@@ -139,7 +148,8 @@ class QuadrupedMpcController final : public sim::Controller {
   std::unique_ptr<RobotModel> model_;
   std::unique_ptr<QuadrupedObserver> observer_;
   std::unique_ptr<QuadrupedLegControl> legs_;
-  std::unique_ptr<ConvexMpc> mpc_;
+  std::vector<std::unique_ptr<ConvexMpc>> mpcs_;  ///< one per command (its gait's inertia)
+  ConvexMpc* mpc_ = nullptr;                     ///< the current gait's
   std::unique_ptr<FootPlacement> placement_;
   GaitScheduler scheduler_;
   std::vector<Gait> gaits_;                  ///< the commands' gaits, one per command
