@@ -116,7 +116,8 @@ int run(const RunOptions& options) {
   std::optional<walk::sim::CsvLog> csv_log;
   if (log) {
     csv_log.emplace(csv, sim.robot().jointNames(), sim.robot().feet(),
-                    sim.controller().referenceNames(), scenario.setup.run.log_digits);
+                    sim.controller().referenceNames(), scenario.setup.run.log_digits,
+                    scenario.setup.run.log_links);
   }
   // A walk is also scored against its plan, from the ground truth (walking_score.hpp).
   std::optional<walk::runner::WalkingScore> walking;

@@ -16,8 +16,8 @@ constexpr std::size_t kFlushSize = 1 << 20;
 
 CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& joints,
                const std::vector<std::string>& feet, const std::vector<std::string>& references,
-               int digits)
-    : path_(path), digits_(digits) {
+               int digits, const std::vector<std::string>& links)
+    : path_(path), links_(links.size()), digits_(digits) {
   if (digits < 0 || digits > 17) {
     throw Error("log: digits must be 0 (shortest round-trip text) or 1..17, got " +
                 std::to_string(digits));
@@ -41,6 +41,11 @@ CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& joints,
   }
   h += ",zmp_x,zmp_y,zmp_z,imu_gx,imu_gy,imu_gz,imu_ax,imu_ay,imu_az";
   for (const auto& r : references) h.append(",ref_").append(r);
+  for (const auto& l : links) {
+    for (const char* c : {"_x", "_y", "_z", "_qw", "_qx", "_qy", "_qz"}) {
+      h.append(",link_").append(l).append(c);
+    }
+  }
   h += '\n';
   const auto columns = static_cast<std::size_t>(std::count(h.begin(), h.end(), ',') + 1);
   row_room_ = columns * (text::kNumberTextMax + 1);
@@ -71,12 +76,15 @@ void CsvLog::flushBuffer() {
 
 void CsvLog::write(const SensorData& s, const GroundTruth& truth,
                    const std::vector<Eigen::Isometry3d>& soles,
-                   const Eigen::VectorXd& references) {
+                   const Eigen::VectorXd& references,
+                   const std::vector<Eigen::Isometry3d>& links) {
   // A row with more numbers than the header has columns (sensor data of another robot, more
   // references than named) is not written; close() then reports the failure.
   const auto numbers = static_cast<std::size_t>(29 + s.q.size() + s.qd.size() + s.tau.size() +
-                                                12 * s.feet.size() + references.size());
-  if (numbers * (text::kNumberTextMax + 1) > row_room_ || soles.size() != s.feet.size()) {
+                                                12 * s.feet.size() + references.size() +
+                                                7 * links.size());
+  if (numbers * (text::kNumberTextMax + 1) > row_room_ || soles.size() != s.feet.size() ||
+      links.size() != links_) {
     failed_ = true;
     return;
   }
@@ -110,6 +118,11 @@ void CsvLog::write(const SensorData& s, const GroundTruth& truth,
   for (int i = 0; i < 3; ++i) num(s.imu.gyro[i]);
   for (int i = 0; i < 3; ++i) num(s.imu.accel[i]);
   for (Eigen::Index i = 0; i < references.size(); ++i) num(references[i]);
+  for (const Eigen::Isometry3d& pose : links) {
+    const Eigen::Vector3d o = pose.translation();
+    const Eigen::Quaterniond r(pose.linear());
+    for (double v : {o.x(), o.y(), o.z(), r.w(), r.x(), r.y(), r.z()}) num(v);
+  }
   buffer_[end_ - 1] = '\n';  // the last separator ends the row
   ++rows_;
   if (end_ >= kFlushSize) flushBuffer();

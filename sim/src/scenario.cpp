@@ -1,5 +1,6 @@
 #include "walk/sim/scenario.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -164,6 +165,35 @@ void loadImu(const ConfigNode& n, ImuConfig& c) {
   n.optional("accel_bias", c.accel_bias, NumberCheck::between(0, kMaxImuSigma));
 }
 
+// log.links: true (every link of the robot, `links`, in name order), false (none) or a list of
+// distinct link names.
+void loadLogLinks(const ConfigNode& n, const std::vector<std::string>& links,
+                  std::vector<std::string>& logged) {
+  const std::string expected = "true, false or a list of link names";
+  if (n.isScalar()) {
+    bool all = false;
+    try {
+      n.read(all);
+    } catch (const Error&) {
+      n.failExpected(expected);
+    }
+    logged = all ? links : std::vector<std::string>{};
+    return;
+  }
+  if (!n.isSequence()) n.failExpected(expected);
+  logged.clear();
+  for (const ConfigNode& e : n.elements()) {
+    const std::string name = e.as<std::string>();
+    if (!std::binary_search(links.begin(), links.end(), name)) {
+      e.fail("the robot has no link '" + name + "'");
+    }
+    if (std::find(logged.begin(), logged.end(), name) != logged.end()) {
+      e.fail("link '" + name + "' is listed twice");
+    }
+    logged.push_back(name);
+  }
+}
+
 void loadPush(const ConfigNode& n, Push& p) {
   n.expectMap();
   n.choice("type", {"push"});
@@ -181,8 +211,9 @@ void loadPush(const ConfigNode& n, Push& p) {
   n.required("duration", p.duration, NumberCheck::positive());
 }
 
+// Also gives the robot's link names (sorted), for the keys that name links.
 void loadRobot(const ConfigNode& n, const std::string& directory, const PostureResolver& postures,
-               RobotConfig& r, std::string& urdf_found_in) {
+               RobotConfig& r, std::string& urdf_found_in, std::vector<std::string>& links) {
   n.expectMap();
   const ConfigNode urdf_node = n.child("urdf");
   r.urdf = resolveUrdf(urdf_node, urdf_node.as<std::string>(), directory, urdf_found_in);
@@ -193,6 +224,8 @@ void loadRobot(const ConfigNode& n, const std::string& directory, const PostureR
   // Joint order of the URDF (document order), for joints given by name.
   const detail::UrdfScan scan = detail::scanUrdf(readText(urdf_node, r.urdf), r.urdf);
   const std::vector<std::string>& names = scan.joint_order;
+  links.clear();
+  for (const auto& [name, link] : scan.model->links_) links.push_back(name);
   const Eigen::Index nq = static_cast<Eigen::Index>(names.size());
   r.q = Eigen::VectorXd::Zero(nq);
   double base_height = 0.0;
@@ -268,7 +301,8 @@ Scenario loadFrom(ConfigFile& file, const std::string& source, const std::string
   SimulationSetup& setup = s.setup;
   root.required("duration", setup.run.duration, NumberCheck::positive());
   root.optional("seed", setup.seed);
-  loadRobot(root.child("robot"), directory, postures, setup.robot, s.robot_found_in);
+  std::vector<std::string> links;
+  loadRobot(root.child("robot"), directory, postures, setup.robot, s.robot_found_in, links);
   if (auto w = root.optionalChild("world")) loadWorld(*w, setup.world);
   if (auto t = root.optionalChild("terrain")) loadTerrain(*t, setup.world.terrain);
   if (auto sn = root.optionalChild("sensors")) {
@@ -279,6 +313,7 @@ Scenario loadFrom(ConfigFile& file, const std::string& source, const std::string
     l->expectMap();
     l->optional("rate", setup.run.log_rate, NumberCheck::positive());
     l->optional("digits", setup.run.log_digits, NumberCheck::between(0, 17));
+    if (auto k = l->optionalChild("links")) loadLogLinks(*k, links, setup.run.log_links);
   }
   if (auto f = root.optionalChild("fall")) {
     f->expectMap();
@@ -426,7 +461,8 @@ std::string dumpScenario(const Scenario& s) {
   w.write("type", s.controller_type).write("rate", u.run.control_rate);
   if (s.controller_config) w.write("config", *s.controller_config);
   w.end();
-  w.beginMap("log").write("rate", u.run.log_rate).write("digits", u.run.log_digits).end();
+  w.beginMap("log").write("rate", u.run.log_rate).write("digits", u.run.log_digits);
+  w.write("links", u.run.log_links).end();
   w.beginMap("fall");
   w.write("height_ratio", u.run.fall_height_ratio).write("tilt", u.run.fall_tilt);
   w.write("stop", u.run.stop_on_fall).write("non_foot_contact", u.run.fall_on_non_foot_contact);

@@ -46,6 +46,12 @@ void Simulation::readSoles(std::vector<Eigen::Isometry3d>& soles) const {
   }
 }
 
+void Simulation::readLogLinks(std::vector<Eigen::Isometry3d>& poses) const {
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    poses[i] = robot_->linkPose(log_link_indices_[i]);
+  }
+}
+
 void validate(const SimulationConfig& c, double h) {
   require(c.duration >= h && c.duration <= kMaxSteps * h, "duration",
           "at least one time step and at most 1e12 steps", c.duration);
@@ -133,6 +139,16 @@ Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller>
     com_trace_[0] = initial_com_.head<2>();
   }
 
+  for (std::size_t i = 0; i < setup.run.log_links.size(); ++i) {
+    try {
+      log_link_indices_.push_back(robot_->linkIndex(setup.run.log_links[i]));
+    } catch (const Error& e) {
+      throw Error("log.links[" + std::to_string(i) + "]: " + e.what());
+    }
+  }
+  link_poses_.resize(log_link_indices_.size());
+  first_link_poses_.resize(log_link_indices_.size());
+
   sensor_reader_->resize(first_row_);
   soles_.resize(robot_->feet().size());
   first_soles_.resize(robot_->feet().size());
@@ -203,14 +219,16 @@ bool Simulation::step(CsvLog* log) {
   }
   if (log_tick) {
     readSoles(soles_);
+    readLogLinks(link_poses_);
     if (k == 0) {
       // No contact force has been computed before the first step: the row waits for it.
       first_row_ = sensors_;
       first_truth_ = truth_;
       first_soles_ = soles_;
+      first_link_poses_ = link_poses_;
       first_row_pending_ = true;
     } else {
-      log->write(sensors_, truth_, soles_, controller_->references());
+      log->write(sensors_, truth_, soles_, controller_->references(), link_poses_);
     }
   }
 
@@ -228,7 +246,8 @@ bool Simulation::step(CsvLog* log) {
       first_row_.feet[i] = robot_->footWrench(static_cast<int>(i));
     }
     first_truth_.zmp_valid = measuredZmp(first_row_.feet, first_soles_, first_truth_.zmp);
-    log->write(first_row_, first_truth_, first_soles_, controller_->references());
+    log->write(first_row_, first_truth_, first_soles_, controller_->references(),
+               first_link_poses_);
   }
 
   // Divergence.
@@ -299,7 +318,8 @@ RunResult Simulation::run(CsvLog* log, const std::function<void(double)>& progre
     sensor_reader_->read(world_->time(), sensors_);
     sensor_reader_->readGroundTruth(world_->time(), truth_);
     readSoles(soles_);
-    log->write(sensors_, truth_, soles_, controller_->references());
+    readLogLinks(link_poses_);
+    log->write(sensors_, truth_, soles_, controller_->references(), link_poses_);
   }
   const auto t1 = std::chrono::steady_clock::now();
   result_.wall_time += std::chrono::duration<double>(t1 - t0).count();

@@ -39,7 +39,9 @@
 ///   sensors: {imu: {link: imu, position: [0, 0, 0], rpy: [0, 0, 0], gyro_noise: 0,
 ///                   gyro_bias: 0, accel_noise: 0, accel_bias: 0}}
 ///   controller: {type: hold, rate: 1000, config: {kp: 300, kd: 10}}
-///   log: {rate: 1000, digits: 9}  # digits: significant digits of the CSV numbers, 0 = exact
+///   log: {rate: 1000, digits: 9,  # digits: significant digits of the CSV numbers, 0 = exact
+///         links: false}       # true: every link's world pose (csv_log.hpp), or a list of
+///                             # link names; false or []: none
 ///   fall: {height_ratio: 0.5, tilt: 1.0, stop: true,
 ///          non_foot_contact: true}   # a body other than the feet touching the ground falls
 ///   scoring: {settle_tolerance: 0.005}  # [m] CoM settled after a push (RunResult)

@@ -5,9 +5,9 @@
 ///
 /// Step k (time t_k = k h):
 ///   1. every `control_steps` steps: read the sensors at t_k, controller.update(), new command;
-///   2. every `log_steps` steps: write the log row of t_k (sensors at t_k; the foot wrenches
-///      are those of the last step, and for the first row, which has no last step, those of
-///      the first step, so that it has forces and a ZMP too);
+///   2. every `log_steps` steps: write the log row of t_k (sensors at t_k, the link poses of
+///      log_links at t_k; the foot wrenches are those of the last step, and for the first row,
+///      which has no last step, those of the first step, so that it has forces and a ZMP too);
 ///   3. add the pushes active at step k;
 ///   4. World::step() (actuators evaluate the command, contacts, integration);
 ///   5. divergence check (non-finite or exploding body state: the run stops, status Diverged)
@@ -58,6 +58,9 @@ struct SimulationConfig {
   /// Significant digits of the numbers in the CSV log (printf "%.<digits>g"), 1..17; 0 writes
   /// the shortest text that reads back to the same double (exact, about 3x slower to write).
   int log_digits = 9;
+  /// Links whose world poses are logged (columns link_<name>_x .. _qz, csv_log.hpp), in this
+  /// order; empty: none. Each must be a link of the robot (error naming log.links).
+  std::vector<std::string> log_links;
   /// Divergence limits: body distance from the origin [m], speed [m/s], angular speed [rad/s].
   double max_position = 1.0e3;
   double max_velocity = 1.0e2;
@@ -214,10 +217,13 @@ class Simulation {
   std::vector<std::int64_t> score_end_;     ///< last step of each push's scoring window
   SupportPolygon support_polygon_;
   Eigen::Matrix2Xd support_points_;         ///< (2 x World::kMaxRecordedContacts)
-  // Logging: sole frames (world) of the row being written; the first row, held back until the
-  // first step has computed the contact forces.
+  // Logging: sole frames and logged link poses (world) of the row being written; the first
+  // row, held back until the first step has computed the contact forces.
   void readSoles(std::vector<Eigen::Isometry3d>& soles) const;
+  void readLogLinks(std::vector<Eigen::Isometry3d>& poses) const;
   std::vector<Eigen::Isometry3d> soles_, first_soles_;
+  std::vector<int> log_link_indices_;  ///< robot link index of each of run.log_links
+  std::vector<Eigen::Isometry3d> link_poses_, first_link_poses_;
   SensorData first_row_;
   GroundTruth first_truth_;  ///< ground truth of the first row (written after the first step)
   bool first_row_pending_ = false;
