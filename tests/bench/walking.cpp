@@ -1,0 +1,182 @@
+// The `walking` controller (runner/walking_controller.hpp) on the shipped biped walking the
+// default plan in ODE (sim/scenarios/biped_walk.yaml): the cost of one 1 kHz control tick
+// (pattern lookup + state observer + stabilizer + swing feet and touch-down + feed-forward +
+// whole-body IK) per pattern generator, during single support, and the real-time factor of
+// 4 s of the walk with the controller in the loop.
+//
+//   bench_walking --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//
+// Goals (issue 12): 50 us per tick including whole-body IK; real-time factor 20x.
+//
+// tick/<generator>: one sample taken at mid single support of the first step (0.4 s into it,
+// the swing foot in the air), update() repeated on it; the IK is warm-started from the previous
+// solution of the same sample, so this is the cost of a converged tick (as bench_balance).
+// tick_in_loop/<generator>: every tick of single support of the walk as the loop runs it
+// (targets moving, IK warm-started from the last tick), timed one by one in thread CPU time
+// (manual time); the simulation between the ticks is not timed. The walk is restarted when it
+// ends.
+// real_time_factor/<generator>: 4 s of the walk (no log); rtf_cpu = simulated s per CPU s,
+// controller_share = the controller's part of the run's CPU time (the rest is the simulation:
+// ODE, sensors, actuators, scoring).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <ctime>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/sim_test_support.hpp"
+#include "walk/core/error.hpp"
+#include "walk/runner/controllers.hpp"
+#include "walk/sim/scenario.hpp"
+#include "walk/sim/simulation.hpp"
+
+namespace {
+
+const std::string kScenario = std::string(WALK_SOURCE_DIR) + "/sim/scenarios/biped_walk.yaml";
+
+// CPU time of this thread [s] (the machine is shared: wall time would count other processes).
+double threadCpuTime() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Wraps a controller and times each update() (thread CPU time): the last one and the sum; tells
+// whether the last tick's planned support (reference `support`: 0 double, 1 right, 2 left) was
+// single support.
+class TimedController final : public walk::sim::Controller {
+ public:
+  explicit TimedController(std::unique_ptr<walk::sim::Controller> inner)
+      : inner_(std::move(inner)) {}
+  std::string name() const override { return inner_->name(); }
+  void reset(const walk::sim::ControllerContext& context,
+             const walk::sim::SensorData& sensors) override {
+    inner_->reset(context, sensors);
+    const auto names = inner_->referenceNames();
+    const auto it = std::find(names.begin(), names.end(), "support");
+    if (it == names.end()) throw walk::Error("bench_walking: no reference 'support'");
+    support_ = static_cast<Eigen::Index>(it - names.begin());
+  }
+  walk::sim::ControlStatus update(const walk::sim::SensorData& sensors,
+                                  walk::sim::JointCommand& command) override {
+    const double t0 = threadCpuTime();
+    const auto status = inner_->update(sensors, command);
+    last_ = threadCpuTime() - t0;
+    total_ += last_;
+    return status;
+  }
+  std::vector<std::string> referenceNames() const override { return inner_->referenceNames(); }
+  const Eigen::VectorXd& references() const override { return inner_->references(); }
+  std::string failureMessage() const override { return inner_->failureMessage(); }
+
+  bool singleSupport() const { return inner_->references()[support_] != 0.0; }
+  double last() const { return last_; }      ///< [s]
+  double total() const { return total_; }    ///< [s]
+
+ private:
+  std::unique_ptr<walk::sim::Controller> inner_;
+  Eigen::Index support_ = 0;
+  double last_ = 0.0, total_ = 0.0;
+};
+
+// The walking scenario with `generator`, its controller timed.
+struct Walk {
+  TimedController* controller = nullptr;  // owned by sim
+  std::unique_ptr<walk::sim::Simulation> sim;
+};
+
+Walk walk(const std::string& generator, std::vector<std::string> overrides) {
+  overrides.push_back("controller.config.generator=" + generator);
+  auto s = walk::sim::loadScenario(kScenario, walk::runner::controllerRegistry(),
+                                   &walk::sim::test::shippedPosture, overrides);
+  auto timed = std::make_unique<TimedController>(std::move(s.controller));
+  Walk w;
+  w.controller = timed.get();
+  w.sim = std::make_unique<walk::sim::Simulation>(s.setup, std::move(timed));
+  return w;
+}
+
+void tick(benchmark::State& state, const std::string& generator) {
+  Walk w = walk(generator, {});
+  // Into the first single support, then 0.4 s on (its middle: 0.8 s single support).
+  int single = 0;
+  while (single < 400) {
+    if (!w.sim->step()) {
+      state.SkipWithError("the walk stopped before mid single support");
+      return;
+    }
+    single = w.controller->singleSupport() ? single + 1 : 0;
+  }
+  const walk::sim::SensorData sensors = w.sim->sensors();
+  walk::sim::JointCommand command = walk::sim::JointCommand::zero(sensors.q);
+  walk::sim::Controller& controller = w.sim->controller();
+  for (auto _ : state) {
+    const auto status = controller.update(sensors, command);
+    benchmark::DoNotOptimize(status);
+    benchmark::DoNotOptimize(command.q.data());
+  }
+}
+
+void tickInLoop(benchmark::State& state, const std::string& generator) {
+  Walk w = walk(generator, {});
+  for (auto _ : state) {
+    // Steps until a control tick in single support has run (1 kHz control, 1 ms steps).
+    for (;;) {
+      if (!w.sim->step()) {
+        if (w.sim->status() != walk::sim::RunStatus::Completed) {
+          state.SkipWithError("the walk did not complete");
+          return;
+        }
+        w = walk(generator, {});
+        continue;
+      }
+      if (w.controller->singleSupport()) break;
+    }
+    state.SetIterationTime(w.controller->last());
+  }
+}
+
+void realTimeFactor(benchmark::State& state, const std::string& generator) {
+  double simulated = 0.0, cpu = 0.0, controller = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    Walk w = walk(generator, {"duration=4"});
+    state.ResumeTiming();
+    const double c0 = threadCpuTime();
+    const auto result = w.sim->run();
+    cpu += threadCpuTime() - c0;
+    if (result.status != walk::sim::RunStatus::Completed || result.fell) {
+      state.SkipWithError("the walk did not complete");
+      return;
+    }
+    simulated += result.simulated_time;
+    controller += w.controller->total();
+  }
+  state.counters["real_time_factor"] =
+      benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  state.counters["rtf_cpu"] = simulated / cpu;
+  state.counters["controller_share"] = controller / cpu;
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(tick, preview, std::string("preview"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(tick, dcm, std::string("dcm"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(tickInLoop, preview, std::string("preview"))
+    ->Name("tick_in_loop/preview")
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(tickInLoop, dcm, std::string("dcm"))
+    ->Name("tick_in_loop/dcm")
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(realTimeFactor, preview, std::string("preview"))
+    ->Name("real_time_factor/preview")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(realTimeFactor, dcm, std::string("dcm"))
+    ->Name("real_time_factor/dcm")
+    ->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
