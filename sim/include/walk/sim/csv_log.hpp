@@ -12,10 +12,10 @@
 /// (measured, world; empty when no foot is loaded); imu_gx..imu_gz, imu_ax..imu_az (IMU frame);
 /// ref_<name> for each controller reference; then, for every logged link (log.links):
 /// link_<link>_x, _y, _z, _qw, _qx, _qy, _qz (the link frame's origin [m] and orientation,
-/// world; the same pose walk::forwardKinematics gives for that link). Numbers are written as printf's "%.<digits>g"
-/// (9 significant digits by default, walk::text::writeGeneral) or, with digits 0, as the
-/// shortest text that reads back to the same double; two identical runs give byte-identical
-/// files either way.
+/// world; the same pose walk::forwardKinematics gives for that link). Numbers are written as
+/// printf's "%.<digits>g" (9 significant digits by default, walk::text::writeGeneral) or, with
+/// digits 0, as the shortest text that reads back to the same double; two identical runs give
+/// byte-identical files either way.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
