@@ -18,6 +18,18 @@
 // real_time_factor/<generator>: 4 s of the walk (no log); rtf_cpu = simulated s per CPU s,
 // controller_share = the controller's part of the run's CPU time (the rest is the simulation:
 // ODE, sensors, actuators, scoring).
+//
+// Measured 11:44 UTC on the shared 2-core machine (load average 3.6), medians of 5 (CPU time):
+// tick 28.6 us (preview) / 30.5 us (dcm); tick_in_loop 38.8 us / 33.4 us: the 50 us goal is met.
+// Real-time factor 6.4x (preview) / 6.9x (dcm), controller 26-27 % of it (at load 3.4 a single
+// repetition gave 9.2x): the 20x goal is not met, and cannot be by the controller alone (without
+// it the walk would run at ~1 / (1 - 0.26) = 1.36 times the speed). Where a step of the walk
+// goes (callgrind, walk-sim run sim/scenarios/biped_walk.yaml --set duration=3 --no-log: 1.8 M
+// instructions per 1 ms step): ODE's dWorldStep 78 % (the Dantzig LCP 69 %: dLCP::solve1 48 %,
+// its LDLT factorisation 8 %), the walking controller 19 % (whole-body IK 12 %, of it the leg
+// IK 10 %; state observer 6 %), sensors, actuators, scoring and the rest 3 %. The former
+// QuickStep setting (8 sweeps, sor 1.0, warm start 0.9) runs ~2.6x faster but does not walk
+// the plan (the controller stops at 3.2 s, CoM off the pattern).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
