@@ -132,6 +132,59 @@ TEST(FloatingBaseEstimator, BaseMovingOverFixedFeetIsTracked) {
   EXPECT_LT(worst_angle, 1e-6);
 }
 
+TEST(FloatingBaseEstimator, RollingRoundFeetGiveTheBaseVelocity) {
+  // Quadruped with sphere feet (radius r, frame at the centre): the base translates at v with
+  // its orientation fixed while every foot rolls without slipping, i.e. the material point
+  // r below each foot's centre (world z) is at rest: qd_leg = -J_c,q^-1 J_c,B [v; 0] with J_c
+  // the Jacobian of that point, integrated in time. The centres then move (by r times the
+  // shank's rotation) and only the contact point is still: the estimate must converge to v,
+  // as it would not from the centres' kinematics (a bias of r * omega_shank).
+  const std::string urdf = robots::quadrupedUrdfPath();
+  const auto model = RobotModel::fromUrdfFile(urdf);
+  const auto posture = *robots::shippedNominalPosture(urdf);
+  const double r = robots::kQuadrupedFootRadius, dt = 1e-3;
+  RobotData data(model);
+  const Eigen::Vector3d p0(0.0, 0.0, posture.base_height), v(0.3, 0.05, 0.0);
+  Eigen::VectorXd q = posture.q, qd = Eigen::VectorXd::Zero(model.nq());
+  Matrix6X J(6, model.nv());
+  std::vector<Eigen::Vector3d> forces(4, Eigen::Vector3d(0, 0, 50.0));
+  EstimatorInput in;
+  in.q = {q.data(), static_cast<std::size_t>(q.size())};
+  in.qd = {qd.data(), static_cast<std::size_t>(qd.size())};
+  in.foot_forces = forces;
+  in.gyro.setZero();
+  in.accel = Eigen::Vector3d(0, 0, kG);
+  double shank_rate = 0.0;
+  const auto joint_rates = [&](const Eigen::Isometry3d& base) {
+    forwardKinematics(model, data, base, q);
+    for (const Leg& leg : model.legs()) {
+      const Eigen::Isometry3d foot = framePose(model, data, leg.foot);
+      frameJacobian(model, data, leg.foot, J, foot.linear().transpose() * Eigen::Vector3d(0, 0, -r));
+      Eigen::Matrix3d Jq;
+      for (int c = 0; c < 3; ++c) Jq.col(c) = J.block<3, 1>(0, 6 + leg.joints[static_cast<std::size_t>(c)]);
+      const Eigen::Vector3d qd_leg = -Jq.lu().solve(J.block<3, 3>(0, 0) * v);
+      for (int c = 0; c < 3; ++c) qd(leg.joints[static_cast<std::size_t>(c)]) = qd_leg(c);
+      shank_rate = std::max(shank_rate, std::abs(qd_leg(1) + qd_leg(2)));
+    }
+  };
+  FloatingBaseEstimatorConfig config;
+  config.foot_contact_height = r;
+  FloatingBaseEstimator est(model, config);
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation() = p0;
+  joint_rates(base);
+  ASSERT_EQ(est.reset(in), EstimatorStatus::Ok);
+  for (int k = 1; k <= 1000; ++k) {
+    q += qd * dt;  // explicit Euler over 1 s; the rates are smooth
+    base.translation() = p0 + v * (k * dt);
+    joint_rates(base);
+    ASSERT_EQ(est.update(in, dt), EstimatorStatus::Ok);
+  }
+  // The centres did move relative to the ground: r * shank rate is a visible velocity.
+  ASSERT_GT(r * shank_rate, 0.01);
+  EXPECT_LT((est.estimate().velocity - v).norm(), 2e-3) << est.estimate().velocity.transpose();
+}
+
 TEST(FloatingBaseEstimator, ContactTrustFollowsTheForceRampOrTheSchedule) {
   // Biped soles flat: the normal force is the sensor's z force; ramp 5 N (trust 0) to 15 N (1).
   const std::string biped = robots::bipedUrdfPath();

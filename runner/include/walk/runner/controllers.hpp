@@ -9,6 +9,9 @@
 ///   torque_balance  torque-controlled balance: state observer + passivity (CoM and trunk
 ///             spring-dampers, contact-force QP) + J^T f and gravity torques
 ///             (torque_balance_controller.hpp)
+///   quadruped_mpc  torque-controlled quadruped locomotion (MIT Cheetah 3): two-stage
+///             estimation, gait scheduler, convex MPC, swing and stance leg control, foot
+///             placement, ground plane fit (quadruped_mpc_controller.hpp)
 
 #include "walk/sim/controller.hpp"
 
