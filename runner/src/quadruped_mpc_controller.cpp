@@ -239,7 +239,6 @@ void QuadrupedMpcController::reset(const sim::ControllerContext& context,
     target_[k] = s.feet.col(i);
     foothold_[k] = s.feet.col(i);
     late_time_[k] = 0.0;
-    swing_elapsed_[k] = 0.0;
     mpc_stance_[k] = false;
   }
   plane_.setZero();

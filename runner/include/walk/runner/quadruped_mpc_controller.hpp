@@ -176,7 +176,6 @@ class QuadrupedMpcController final : public sim::Controller {
   std::array<Eigen::Vector3d, kQuadrupedLegs> touchdown_{};   ///< last touch-down points
   std::array<Eigen::Vector3d, kQuadrupedLegs> target_{};      ///< foot target of the tick
   std::array<Eigen::Vector3d, kQuadrupedLegs> foothold_{};
-  std::array<double, kQuadrupedLegs> swing_elapsed_{};
   Eigen::Vector3d plane_ = Eigen::Vector3d::Zero();
   Eigen::VectorXd tau_, effort_;
   sim::JointCommand command_;
