@@ -10,16 +10,35 @@
 // Goal (issue 13): real-time factor 30x while trotting.
 //
 // tick/<kind>: the control ticks of a real trot as the loop runs them, each update() timed on its
-// own in thread CPU time (manual time; the simulation between the ticks is not timed), from
-// 1.5 s on (the trot at speed: the command ramps to 1 m/s by 1.0 s). tick/all: every tick, its
-// mean the cost amortised over the MPC period; tick/mpc: only the ticks that solved the MPC
+// own in thread CPU time (manual time; the simulation between the ticks is not timed: ignore the
+// CPU column), from 1.5 s on (the trot at speed: the command ramps to 1 m/s by 1.0 s). The cost
+// of reading the thread clock (a system call, measured once: counter clock_overhead_us of
+// real_time_factor) is subtracted from each tick. tick/all: every tick, its mean the cost
+// amortised over the MPC period; tick/mpc: only the ticks that solved the MPC
 // (controller.mpcSolves() went up); tick/leg: only the others (observer, scheduler, leg
 // control). Counters p50_us and p99_us: median and 99th percentile of the repetition's ticks.
 // A fixed number of iterations per repetition (4000 ticks of all, 300 MPC ticks = 9 s of trot,
 // 4000 leg ticks); the trot is restarted when its 20 s run ends.
 // real_time_factor: 3 s of the trot at speed (1.0 s to 4.0 s; the first second is run
-// untimed), no log: rtf_cpu = simulated s per thread CPU s, controller_share = the controller's
-// part of that CPU time (the rest is the simulation: ODE, sensors, actuators, fall checks).
+// untimed), no log, no clock read in the controller: rtf_cpu = simulated s per thread CPU s;
+// controller_share = the controller's part of that CPU time (its ticks timed in a second run of
+// the same deterministic trot); the rest is the simulation: ODE, sensors, actuators, fall
+// checks.
+//
+// Measured 12:30 UTC on the shared 2-core machine (load average 8.2-8.5), medians of 5 (thread
+// CPU time): tick/all 51.9 us (p50 46.2, p99 137), tick/mpc 113 us (p50 109, p99 202),
+// tick/leg 53.1 us (p50 48.6, p99 135); real-time factor 11.8x, controller 63 % of it. An
+// earlier run at load 6.1-6.5 (clock cost not yet subtracted, and included in the RTF run): all
+// 40.0 us (p50 35.9, p99 94), mpc 73.3 us (p50 66.5, p99 144), leg 38.7 us (p50 36.2, p99 66),
+// RTF 13.9x, controller 59 %. The 30x goal is not met, and cannot be by the controller alone
+// (the simulation part, ~41 % of a step, alone would run at ~34x). Where a step goes
+// (callgrind, walk-sim run sim/scenarios/quadruped_trot.yaml --no-log --set duration=3 with the
+// 1 m/s commands: 1.09 M instructions per 1 ms step): ODE's dWorldStep 38 % (the Dantzig LCP
+// 27 %), the controller 57 %: the base Kalman filter 28 % (dense 18-state, 28-measurement
+// products and the Joseph-form update in dynamic-size Eigen), the full 18 x 18 mass matrix
+// computed once per swing leg per tick for the swing feed-forward Lambda
+// (legOperationalSpaceInertia -> legMassMatrix -> massMatrix) 24 %, the MPC solves 1 %, the
+// rest of the controller 4 %; sensors, actuators and the rest 3 %.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -51,12 +70,29 @@ double threadCpuTime() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-// Wraps the quadruped_mpc controller and times each update() (thread CPU time): the last one
-// and the sum; tells whether the last tick solved the MPC.
+// What an empty interval measures with threadCpuTime() [s]: the cost of one clock_gettime call
+// (a system call here, ~1.4 us; not in the vDSO for the thread clock). The median of 2001
+// back-to-back pairs, measured once.
+double clockOverhead() {
+  static const double overhead = [] {
+    std::vector<double> v(2001);
+    for (double& x : v) {
+      const double a = threadCpuTime();
+      x = threadCpuTime() - a;
+    }
+    std::nth_element(v.begin(), v.begin() + 1000, v.end());
+    return v[1000];
+  }();
+  return overhead;
+}
+
+// Wraps the quadruped_mpc controller and, if `timed`, times each update() (thread CPU time,
+// less clockOverhead()): the last one and the sum; tells whether the last tick solved the MPC.
 class TimedController final : public walk::sim::Controller {
  public:
-  explicit TimedController(std::unique_ptr<walk::sim::Controller> inner)
-      : inner_(std::move(inner)),
+  TimedController(std::unique_ptr<walk::sim::Controller> inner, bool timed)
+      : timed_(timed),
+        inner_(std::move(inner)),
         mpc_(dynamic_cast<walk::runner::QuadrupedMpcController*>(inner_.get())) {
     if (mpc_ == nullptr) throw walk::Error("bench_quadruped: the controller is not quadruped_mpc");
   }
@@ -68,11 +104,16 @@ class TimedController final : public walk::sim::Controller {
   }
   walk::sim::ControlStatus update(const walk::sim::SensorData& sensors,
                                   walk::sim::JointCommand& command) override {
+    if (!timed_) {
+      const auto status = inner_->update(sensors, command);
+      solved_ = mpc_->mpcSolves() != solves_;
+      solves_ = mpc_->mpcSolves();
+      return status;
+    }
     const double t0 = threadCpuTime();
     const auto status = inner_->update(sensors, command);
-    last_ = threadCpuTime() - t0;
+    last_ = threadCpuTime() - t0 - clockOverhead();
     total_ += last_;
-    ++ticks_;
     const int solves = mpc_->mpcSolves();
     solved_ = solves != solves_;
     solves_ = solves;
@@ -84,14 +125,13 @@ class TimedController final : public walk::sim::Controller {
 
   double last() const { return last_; }    ///< [s]
   double total() const { return total_; }  ///< [s]
-  long ticks() const { return ticks_; }
   bool solved() const { return solved_; }  ///< the last tick solved the MPC
 
  private:
+  bool timed_;
   std::unique_ptr<walk::sim::Controller> inner_;
   walk::runner::QuadrupedMpcController* mpc_;
   double last_ = 0.0, total_ = 0.0;
-  long ticks_ = 0;
   int solves_ = 0;
   bool solved_ = false;
 };
@@ -104,14 +144,14 @@ struct Trot {
   double time() const { return sim->world().time() - t0; }
 };
 
-Trot trot(double duration) {
+Trot trot(double duration, bool timed = true) {
   auto s = walk::sim::loadScenario(kScenario, walk::runner::controllerRegistry(),
                                    &walk::sim::test::shippedPosture,
                                    {kTrot, "duration=" + std::to_string(duration)});
-  auto timed = std::make_unique<TimedController>(std::move(s.controller));
+  auto controller = std::make_unique<TimedController>(std::move(s.controller), timed);
   Trot t;
-  t.controller = timed.get();
-  t.sim = std::make_unique<walk::sim::Simulation>(s.setup, std::move(timed));
+  t.controller = controller.get();
+  t.sim = std::make_unique<walk::sim::Simulation>(s.setup, std::move(controller));
   t.t0 = t.sim->world().time();
   return t;
 }
@@ -168,34 +208,54 @@ void tick(benchmark::State& state, Kind kind) {
   state.counters["p99_us"] = percentile(us, 0.99);
 }
 
+// The trot at 1 m/s run untimed to 1 s.
+Trot trotAtSpeed(bool timed) {
+  Trot t = trot(4.0, timed);
+  if (!runUntil(t, 1.0)) throw walk::Error("bench_quadruped: the trot stopped before 1 s");
+  return t;
+}
+
+// Runs `t` to its end (4 s): the thread CPU time of it [s]. Throws if it does not complete.
+double runToEnd(Trot& t) {
+  const double c0 = threadCpuTime();
+  while (t.sim->step()) {
+  }
+  const double cpu = threadCpuTime() - c0;
+  if (t.sim->status() != walk::sim::RunStatus::Completed || t.sim->result().fell) {
+    throw walk::Error("bench_quadruped: the trot did not complete");
+  }
+  return cpu;
+}
+
+// The timed part of an iteration: the trot from 1 s to 4 s with no clock in the controller.
+// The controller's part is taken from a second, untimed run of the same (deterministic) trot
+// with every tick timed.
 void realTimeFactor(benchmark::State& state) {
   double simulated = 0.0, cpu = 0.0, controller = 0.0;
-  for (auto _ : state) {
-    state.PauseTiming();
-    Trot t = trot(4.0);
-    if (!runUntil(t, 1.0)) {
-      state.SkipWithError("the trot stopped before 1 s");
-      return;
+  try {
+    for (auto _ : state) {
+      state.PauseTiming();
+      Trot plain = trotAtSpeed(false);
+      const double start = plain.time();
+      state.ResumeTiming();
+      cpu += runToEnd(plain);
+      state.PauseTiming();
+      simulated += plain.time() - start;
+      Trot timed = trotAtSpeed(true);
+      const double ctl0 = timed.controller->total();
+      runToEnd(timed);
+      controller += timed.controller->total() - ctl0;
+      state.ResumeTiming();
     }
-    const double sim0 = t.time(), ctl0 = t.controller->total();
-    state.ResumeTiming();
-    const double c0 = threadCpuTime();
-    while (t.sim->step()) {
-    }
-    cpu += threadCpuTime() - c0;
-    state.PauseTiming();
-    if (t.sim->status() != walk::sim::RunStatus::Completed || t.sim->result().fell) {
-      state.SkipWithError("the trot did not complete");
-      return;
-    }
-    simulated += t.time() - sim0;
-    controller += t.controller->total() - ctl0;
-    state.ResumeTiming();
+  } catch (const walk::Error& e) {
+    state.SkipWithError(e.what());
+    return;
   }
   state.counters["real_time_factor"] =
       benchmark::Counter(simulated, benchmark::Counter::kIsRate);
   state.counters["rtf_cpu"] = simulated / cpu;
   state.counters["controller_share"] = controller / cpu;
+  state.counters["clock_overhead_us"] = 1e6 * clockOverhead();
 }
 
 }  // namespace
