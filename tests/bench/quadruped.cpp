@@ -31,7 +31,7 @@
 // earlier run at load 6.1-6.5 (clock cost not yet subtracted, and included in the RTF run): all
 // 40.0 us (p50 35.9, p99 94), mpc 73.3 us (p50 66.5, p99 144), leg 38.7 us (p50 36.2, p99 66),
 // RTF 13.9x, controller 59 %. The 30x goal is not met, and cannot be by the controller alone
-// (the simulation part, ~41 % of a step, alone would run at ~34x). Where a step goes
+// (the simulation part, 37-41 % of a step, alone would run at ~32-34x). Where a step goes
 // (callgrind, walk-sim run sim/scenarios/quadruped_trot.yaml --no-log --set duration=3 with the
 // 1 m/s commands: 1.09 M instructions per 1 ms step): ODE's dWorldStep 38 % (the Dantzig LCP
 // 27 %), the controller 57 %: the base Kalman filter 28 % (dense 18-state, 28-measurement
