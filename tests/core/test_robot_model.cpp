@@ -263,7 +263,8 @@ TEST(RobotModel, LegsAndJointOrderOfShippedRobots) {
   }
 }
 
-// Leg operational-space inertia: Lambda^-1 = J M_leg^-1 J^T, and M_leg is the leg block of M.
+// Leg operational-space inertia: Lambda^-1 = J M_leg^-1 J^T, and M_leg is the leg block of M
+// (computed by legMassMatrix from the leg's columns alone, checked against the whole M).
 TEST(RobotModel, LegMassMatrixAndOperationalSpaceInertia) {
   std::mt19937 rng(9);
   for (const char* file : {"models/robots/biped.urdf", "models/robots/quadruped.urdf"}) {
@@ -281,7 +282,10 @@ TEST(RobotModel, LegMassMatrixAndOperationalSpaceInertia) {
       frameJacobian(model, data, model.legs()[leg].foot, J);
       Eigen::MatrixXd j_leg(k == 6 ? 6 : 3, k);
       for (Eigen::Index c = 0; c < k; ++c) {
-        for (Eigen::Index r = 0; r < k; ++r) EXPECT_EQ(m_leg(r, c), M(6 + joints[r], 6 + joints[c]));
+        // legMassMatrix sums the leg's own columns only: the same block to rounding.
+        for (Eigen::Index r = 0; r < k; ++r) {
+          EXPECT_NEAR(m_leg(r, c), M(6 + joints[r], 6 + joints[c]), 1e-12 * (1.0 + M.norm()));
+        }
         j_leg.col(c) = J.col(6 + joints[static_cast<std::size_t>(c)]).head(j_leg.rows());
       }
       Eigen::MatrixXd lambda(j_leg.rows(), j_leg.rows());

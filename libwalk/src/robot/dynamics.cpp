@@ -7,6 +7,11 @@
 
 namespace walk {
 
+namespace {
+// Largest leg handled with fixed-size column buffers in legMassMatrix (longer legs: dynamic).
+constexpr int kMaxLegJointsForMass = 12;
+}  // namespace
+
 void gravityTorques(const RobotModel& model, RobotData& data, Eigen::Ref<Eigen::VectorXd> tau) {
   // V = -M g0 . c  =>  g(q) = dV/dq = -M J_c^T g0 (sum of m_i J_ci equals M J_c).
   comJacobian(model, data, data.jacobian.topRows<3>());
@@ -47,14 +52,57 @@ Eigen::Matrix3d compositeInertia(const RobotModel& model, RobotData& data) {
 
 void legMassMatrix(const RobotModel& model, RobotData& data, int leg,
                    Eigen::Ref<Eigen::MatrixXd> mass) {
-  massMatrix(model, data, data.mass_matrix);
+  // The leg's block of M = sum_b m_b J_cb^T J_cb + J_wb^T (R_b I_b R_b^T) J_wb, from the leg's
+  // own columns only: joint j moves body b (b in its subtree) by w = a_j, v = a_j x (c_b - o_j)
+  // (revolute; prismatic: w = 0, v = a_j), a_j, o_j its world axis and origin. O(bodies x k^2)
+  // instead of the O(bodies x nv^2) of the whole matrix.
   const auto& joints = model.legs()[static_cast<std::size_t>(leg)].joints;
+  const auto k = static_cast<Eigen::Index>(joints.size());
   const int offset = model.baseDofs();
-  for (std::size_t r = 0; r < joints.size(); ++r) {
-    for (std::size_t c = 0; c < joints.size(); ++c) {
-      mass(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) =
-          data.mass_matrix(offset + joints[r], offset + joints[c]);
+  if (k > kMaxLegJointsForMass) {  // beyond the fixed buffers: the block of the whole matrix
+    massMatrix(model, data, data.mass_matrix);
+    for (Eigen::Index r = 0; r < k; ++r) {
+      for (Eigen::Index c = 0; c < k; ++c) {
+        mass(r, c) = data.mass_matrix(offset + joints[static_cast<std::size_t>(r)],
+                                      offset + joints[static_cast<std::size_t>(c)]);
+      }
     }
+    return;
+  }
+  mass.setZero();
+  const auto& bodies = model.bodies();
+  Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxLegJointsForMass> v(3, k), w(3, k);
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const Body& body = bodies[b];
+    if (body.mass <= 0.0) continue;
+    bool moved = false;
+    for (Eigen::Index r = 0; r < k; ++r) {
+      const int jb = model.jointBody(joints[static_cast<std::size_t>(r)]);
+      bool descendant = false;
+      for (int a = static_cast<int>(b); a >= 0; a = bodies[static_cast<std::size_t>(a)].parent) {
+        if (a == jb) {
+          descendant = true;
+          break;
+        }
+      }
+      v.col(r).setZero();
+      w.col(r).setZero();
+      if (!descendant) continue;
+      moved = true;
+      const auto j = static_cast<std::size_t>(jb);
+      const Eigen::Vector3d& axis = data.joint_axis[j];
+      if (bodies[j].type == JointType::Prismatic) {
+        v.col(r) = axis;
+      } else {
+        w.col(r) = axis;
+        v.col(r) = axis.cross(data.body_com[b] - data.body_pose[j].translation());
+      }
+    }
+    if (!moved) continue;
+    const Eigen::Matrix3d& R = data.body_pose[b].linear();
+    const Eigen::Matrix3d inertia_world = R * body.inertia * R.transpose();
+    mass.noalias() += body.mass * v.transpose() * v;
+    mass.noalias() += w.transpose() * (inertia_world * w);
   }
 }
 

@@ -24,7 +24,9 @@ void massMatrix(const RobotModel& model, RobotData& data, Eigen::Ref<Eigen::Matr
 /// Rotational inertia of the whole robot about its CoM, world axes [kg m^2].
 Eigen::Matrix3d compositeInertia(const RobotModel& model, RobotData& data);
 
-/// Mass matrix of one leg with everything else locked (k x k, k = leg joints), the leg's block of M.
+/// Mass matrix of one leg with everything else locked (k x k, k = leg joints), the leg's block of M,
+/// computed from the leg's own joint columns over the bodies they move (O(bodies k^2), not the
+/// whole matrix). Allocates nothing.
 void legMassMatrix(const RobotModel& model, RobotData& data, int leg,
                    Eigen::Ref<Eigen::MatrixXd> mass);
 
