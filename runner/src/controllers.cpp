@@ -2,6 +2,7 @@
 
 #include "walk/core/config/config_node.hpp"
 #include "walk/runner/position_balance_controller.hpp"
+#include "walk/runner/quadruped_balance_controller.hpp"
 #include "walk/runner/quadruped_mpc_controller.hpp"
 #include "walk/runner/walking_controller.hpp"
 #include "walk/runner/torque_balance_controller.hpp"
@@ -29,6 +30,12 @@ void addControllers(sim::ControllerRegistry& registry) {
     if (!config.isNull()) load(config, c);
     return std::make_unique<QuadrupedMpcController>(c);
   });
+  registry.add("quadruped_balance",
+               [](const ConfigNode& config) -> std::unique_ptr<sim::Controller> {
+                 QuadrupedBalanceConfig c;
+                 if (!config.isNull()) load(config, c);
+                 return std::make_unique<QuadrupedBalanceController>(c);
+               });
 }
 
 sim::ControllerRegistry controllerRegistry() {

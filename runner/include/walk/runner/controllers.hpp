@@ -12,6 +12,9 @@
 ///   quadruped_mpc  torque-controlled quadruped locomotion (MIT Cheetah 3): two-stage
 ///             estimation, gait scheduler, convex MPC, swing and stance leg control, foot
 ///             placement, ground plane fit (quadruped_mpc_controller.hpp)
+///   quadruped_balance  torque-controlled quadruped standing: PD on the CoM and orientation to
+///             a desired body wrench, the Cheetah 3 balance QP over the four feet, stance leg
+///             torques h - J^T f (quadruped_balance_controller.hpp)
 
 #include "walk/sim/controller.hpp"
 
