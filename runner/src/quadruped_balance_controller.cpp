@@ -64,6 +64,7 @@ void load(const ConfigNode& node, QuadrupedBalanceConfig& config) {
     q->optional("f_min", config.f_min, NumberCheck::between(0.0, 1e5));
     q->optional("f_max", config.f_max, NumberCheck::between(1e-3, 1e5));
     if (!(config.f_max > config.f_min)) q->fail("f_max", "expected f_max > f_min");
+    q->optional("max_iterations", config.max_iterations, NumberCheck::between(1, 1e6));
   }
   if (const auto i = node.optionalChild("inertia")) {
     if (i->isSequence()) {
@@ -185,7 +186,9 @@ void QuadrupedBalanceController::reset(const sim::ControllerContext& context,
     active_[static_cast<std::size_t>(i)] = true;
     trust_[static_cast<std::size_t>(i)] = 1.0;
   }
-  qp_ = std::make_unique<ContactForceDistribution>(kQuadrupedLegs);
+  ContactForceDistributionSettings qp_settings;
+  qp_settings.qp.max_iterations = config_.max_iterations;
+  qp_ = std::make_unique<ContactForceDistribution>(kQuadrupedLegs, qp_settings);
   forces_ = ContactForces{};
   ContactSet set;
   set.points = contacts_;

@@ -82,11 +82,15 @@ struct QuadrupedBalanceConfig {
   Eigen::Vector3d kd = Eigen::Vector3d(20.0, 20.0, 25.0);
   Eigen::Vector3d kp_rotation = Eigen::Vector3d(300.0, 300.0, 150.0);
   Eigen::Vector3d kd_rotation = Eigen::Vector3d(30.0, 30.0, 20.0);
-  /// Key `qp`: S (6: force x y z, moment x y z), alpha, beta, mu, f_min, f_max.
+  /// Key `qp`: S (6: force x y z, moment x y z), alpha, beta, mu, f_min, f_max,
+  /// max_iterations.
   BalanceWeights weights;
   double mu = 0.6;       ///< friction coefficient of the pyramids [-] (the world's is 0.8)
   double f_min = 2.0;    ///< least normal force of a foot [N] (keeps every foot loaded)
   double f_max = 150.0;  ///< largest normal force of a foot [N]
+  /// Active-set changes allowed per solve (QpSettings::max_iterations); a solve stopped by it
+  /// is a failed QP.
+  int max_iterations = 1000;
   /// Key `inertia`: `robot` (the composite inertia at the starting posture; see the file
   /// comment), `base` (the base link's own inertia about the whole-body CoM) or [Ixx, Iyy, Izz]
   /// (base axes) [kg m^2].
