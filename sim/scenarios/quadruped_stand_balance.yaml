@@ -3,6 +3,9 @@
 # torques h - J^T f at 1 kHz) through a schedule of body poses, each held 1 s: roll +-0.2 rad,
 # pitch +-0.2 rad, yaw +-0.3 rad, height +-5 cm about the starting height, then level again.
 # The reference moves to each pose rate-limited and filtered (controller.config.reference).
+# Measured (seeds 1-3; largest |error| from the ground truth over the last 0.4 s of each
+# command, yaw relative to the start, height relative to the starting CoM height): roll and
+# pitch at most 0.010 rad, yaw at most 0.027 rad, height at most 2.4 mm.
 name: quadruped_stand_balance
 duration: 9.5
 seed: 1
