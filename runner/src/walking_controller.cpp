@@ -38,6 +38,7 @@ void load(const ConfigNode& node, WalkingConfig& config) {
     t->optional("speed", config.touchdown_speed, NumberCheck::between(1e-4, 10.0));
     t->optional("depth", config.touchdown_depth, NumberCheck::between(0.0, 0.2));
   }
+  node.optional("step_adaptation", config.step_adaptation);
 }
 
 namespace {
@@ -141,6 +142,11 @@ void WalkingController::reset(const sim::ControllerContext& context,
                         model_->legs()[static_cast<std::size_t>(i)].sole_width);
   }
   contact_torques_ = std::make_unique<ContactTorques>(*model_);
+  adaptation_.reset();
+  if (config_.step_adaptation.enabled) {
+    adaptation_ = std::make_unique<StepAdaptationLayer>(
+        config_.step_adaptation, plan_, model_->legs()[0].sole_length, model_->legs()[0].sole_width);
+  }
   ff_data_ = std::make_unique<RobotData>(*model_);
   for (int i = 0; i < 2; ++i) sole_frames_[static_cast<std::size_t>(i)] = model_->legs()[static_cast<std::size_t>(i)].foot;
   sole_targets_.assign(2, Eigen::Isometry3d::Identity());
@@ -211,7 +217,17 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
   }
   const ObservedState& s = observer_->state();
   if (s.contacts == 0) return sim::ControlStatus::Ok;  // nothing to stand on: hold
-  sampleReference(sensors.time - t0_);
+  const double t = sensors.time - t0_ + (adaptation_ ? adaptation_->advance() : 0.0);
+  sampleReference(t);
+  if (adaptation_) {
+    for (std::size_t k = 0; k < 2; ++k) {
+      sole_xy_[k] = s.soles[k].translation().head<2>();
+      sole_contact_[k] = s.feet[k].in_contact;
+    }
+    adaptation_->update(schedule_->phases()[static_cast<std::size_t>(phase_hint_)],
+                        std::min(t, schedule_->duration()), dt_, s.com.head<2>(), s.dcm,
+                        sole_xy_, sole_contact_, input_.reference, sole_targets_);
+  }
   // Tracking of the pattern, relative to the planned stance feet (so that the estimator's
   // odometry drift, which moves the estimated CoM and soles alike, does not count).
   Eigen::Vector2d sole_est = Eigen::Vector2d::Zero(), sole_plan = Eigen::Vector2d::Zero();

@@ -3,15 +3,21 @@
 # initial double support, then 1 s per step: single support of step 3 from 3.6 s to 4.4 s, on
 # the left foot while the right one swings). The largest survived push forward, backward, to
 # the left (towards the stance foot) and to the right (towards the swing foot), by bisection,
-# printed as an impulse. Without step adaptation: the footsteps stay as planned.
+# printed as an impulse. Columns: generator x stabilizer x step adaptation off (the footsteps
+# stay as planned) or on (controller.config.step_adaptation, step_adaptation_layer.hpp: the
+# landing moved from the estimated DCM, the references re-planned from the estimated state).
 #
 #   walk-sim compare sim/scenarios/experiments/biped_walk_push.experiments.yaml --out results/walk_push
 seeds: [1]
 strategies:
   - name: preview-zmp_admittance
     set: {controller.config.generator: preview}
+  - name: preview-zmp_admittance-adapt
+    set: {controller.config.generator: preview, controller.config.step_adaptation: {enabled: true}}
   - name: dcm-zmp_admittance
     set: {controller.config.generator: dcm}
+  - name: dcm-zmp_admittance-adapt
+    set: {controller.config.generator: dcm, controller.config.step_adaptation: {enabled: true}}
 experiments:
   - name: push_forward
     scenario: ../biped_walk.yaml

@@ -31,6 +31,11 @@
 /// fails when the estimated CoM is farther than tracking_limit from the pattern's CoM, relative
 /// to the planned stance feet.
 ///
+/// Step adaptation (controller.config.step_adaptation: {enabled: true, ...}, default off;
+/// step_adaptation_layer.hpp): from the estimated DCM, the swing foot's landing is moved when
+/// the stance ankle cannot hold the DCM error (inside the capture region and the kinematic
+/// limits), and the references are re-planned from there; off, the plan is walked unchanged.
+///
 /// Published references (log columns ref_*): com_x, com_y, com_z (desired CoM), zmp_x, zmp_y
 /// (desired ZMP), zmp_ref_x, zmp_ref_y (pattern ZMP), zmp_meas_x, zmp_meas_y (measured),
 /// dcm_ref_x, dcm_ref_y, dcm_est_x, dcm_est_y, r_foot_x, r_foot_y, r_foot_z, l_foot_x,
@@ -52,6 +57,7 @@
 #include "walk/runner/position_layer.hpp"
 #include "walk/runner/position_stabilizer.hpp"
 #include "walk/runner/state_observer.hpp"
+#include "walk/runner/step_adaptation_layer.hpp"
 #include "walk/sim/controller.hpp"
 
 namespace walk::runner {
@@ -102,6 +108,8 @@ struct WalkingConfig {
   double touchdown_force = 40.0;  ///< [N] (> 0)
   double touchdown_speed = 0.1;   ///< [m/s] (> 0)
   double touchdown_depth = 0.03;  ///< [m] (>= 0)
+  /// Online step adaptation for push recovery (key step_adaptation, default off).
+  StepAdaptationConfig step_adaptation;
 };
 
 /// Strict loading of controller.config (every key optional).
@@ -123,6 +131,8 @@ class WalkingController final : public sim::Controller {
   const FootstepPlan& plan() const { return plan_; }
   const PatternGenerator& generator() const { return *generator_; }
   const StateObserver& observer() const { return *observer_; }
+  /// The step adaptation layer, or null when step_adaptation is off.
+  const StepAdaptationLayer* stepAdaptation() const { return adaptation_.get(); }
 
  private:
   sim::ControlStatus fail(const char* why);
@@ -140,6 +150,9 @@ class WalkingController final : public sim::Controller {
   std::unique_ptr<FootAdmittance> feet_admittance_;
   std::unique_ptr<ContactTorques> contact_torques_;
   std::unique_ptr<RobotData> ff_data_;
+  std::unique_ptr<StepAdaptationLayer> adaptation_;
+  std::array<Eigen::Vector2d, 2> sole_xy_{};  ///< estimated soles (x, y) for adaptation
+  std::array<bool, 2> sole_contact_{};
   std::array<int, 2> sole_frames_{};
   std::array<ContactWrench, 2> ff_wrenches_{};
   LipmComTarget com_target_;
