@@ -34,9 +34,10 @@
 ///                tau_i = h_i - J_i^T (f_i + d v_i).
 ///
 /// Why I_G is the whole robot's composite inertia by default (`inertia: robot`), unlike
-/// quadruped_mpc's: with all four feet in stance and each leg's own dynamics h_i compensated,
-/// the legs move with the body, and the body with its legs turns like the composite body.
-/// Measured on sim/scenarios/quadruped_stand_balance.yaml (largest |error| from the ground truth
+/// quadruped_mpc's: this PD law acts every 1 ms, so an inertia larger than the one the contact
+/// torques really turn only raises the effective rotational gains, while too small a one
+/// leaves the lean short; quadruped_mpc holds its forces for 30 ms, and there an inertia too
+/// large overshoots each hold and diverges. Measured on sim/scenarios/quadruped_stand_balance.yaml (largest |error| from the ground truth
 /// over the last 0.4 s of each 1 s pose command): `robot` holds roll and pitch +-0.2 rad within
 /// 0.008 rad and yaw +-0.3 rad within 0.027 rad; `base` (the base link's own inertia, 1/17 of
 /// it in roll) leaves a -0.2 rad pitch 0.096 rad short and swings the yaw 0.23 rad past +-0.3.
