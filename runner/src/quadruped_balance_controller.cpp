@@ -9,7 +9,7 @@
 #include "walk/core/math/so3.hpp"
 #include "walk/core/robot/kinematics.hpp"
 #include "walk/models/single_rigid_body.hpp"
-#include "walk/runner/controller_model.hpp"
+#include "walk/runner/quadruped_parts.hpp"
 
 namespace walk::runner {
 
@@ -127,22 +127,13 @@ QuadrupedBalanceController::Vector6 QuadrupedBalanceController::commandedPose(
 
 void QuadrupedBalanceController::reset(const sim::ControllerContext& context,
                                        const sim::SensorData& sensors) {
-  model_ = loadControllerModel(context, "quadruped_balance");
+  QuadrupedParts parts =
+      makeQuadrupedParts(context, sensors, config_.observer, "quadruped_balance");
+  model_ = std::move(parts.model);
+  observer_ = std::move(parts.observer);
+  legs_ = std::move(parts.legs);
   const int n = model_->nq();
-  if (sensors.q.size() != n || context.robot.effort_limits.size() != n) {
-    throw Error("controller quadruped_balance: the robot has " + std::to_string(n) +
-                " joints but the sensors or limits give another count");
-  }
-  if (context.robot.feet.size() != static_cast<std::size_t>(kQuadrupedLegs)) {
-    throw Error("controller quadruped_balance: needs 4 feet (robot.feet: FR, FL, HR, HL), got " +
-                std::to_string(context.robot.feet.size()));
-  }
   dt_ = context.control_period;
-  observer_ = std::make_unique<QuadrupedObserver>(*model_, context.robot.feet, config_.observer);
-  if (observer_->reset(sensors) != EstimatorStatus::Ok) {
-    throw Error("controller quadruped_balance: the first sensor sample is unusable (non-finite)");
-  }
-  legs_ = std::make_unique<QuadrupedLegControl>(*model_, *observer_);
   const QuadrupedState& s = observer_->state();
 
   // The body: the robot's mass; the base link's own inertia about the whole-body CoM (parallel
@@ -154,13 +145,7 @@ void QuadrupedBalanceController::reset(const sim::ControllerContext& context,
   } else if (config_.inertia_source == BalanceInertia::Robot) {
     inertia_ = robot.inertia;
   } else {
-    RobotData nominal(*model_);
-    forwardKinematics(*model_, nominal, Eigen::Isometry3d::Identity(), sensors.q);
-    const Eigen::Vector3d com = centerOfMass(*model_, nominal);
-    const Body& base = model_->bodies().front();
-    const Eigen::Vector3d d = base.com - com;
-    inertia_ = base.inertia +
-               base.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+    inertia_ = baseInertiaAboutCom(*model_, sensors.q);
   }
 
   // The start: CoM, heading, and the ground under the feet (their spheres' lowest points).

@@ -9,7 +9,7 @@
 #include "walk/core/error.hpp"
 #include "walk/core/robot/kinematics.hpp"
 #include "walk/models/single_rigid_body.hpp"
-#include "walk/runner/controller_model.hpp"
+#include "walk/runner/quadruped_parts.hpp"
 
 namespace walk::runner {
 
@@ -119,22 +119,12 @@ std::vector<std::string> QuadrupedMpcController::referenceNames() const {
 
 void QuadrupedMpcController::reset(const sim::ControllerContext& context,
                                    const sim::SensorData& sensors) {
-  model_ = loadControllerModel(context, "quadruped_mpc");
+  QuadrupedParts parts = makeQuadrupedParts(context, sensors, config_.observer, "quadruped_mpc");
+  model_ = std::move(parts.model);
+  observer_ = std::move(parts.observer);
+  legs_ = std::move(parts.legs);
   const int n = model_->nq();
-  if (sensors.q.size() != n || context.robot.effort_limits.size() != n) {
-    throw Error("controller quadruped_mpc: the robot has " + std::to_string(n) +
-                " joints but the sensors or limits give another count");
-  }
-  if (context.robot.feet.size() != static_cast<std::size_t>(kQuadrupedLegs)) {
-    throw Error("controller quadruped_mpc: needs 4 feet (robot.feet: FR, FL, HR, HL), got " +
-                std::to_string(context.robot.feet.size()));
-  }
   dt_ = context.control_period;
-  observer_ = std::make_unique<QuadrupedObserver>(*model_, context.robot.feet, config_.observer);
-  if (observer_->reset(sensors) != EstimatorStatus::Ok) {
-    throw Error("controller quadruped_mpc: the first sensor sample is unusable (non-finite)");
-  }
-  legs_ = std::make_unique<QuadrupedLegControl>(*model_, *observer_);
   const QuadrupedState& s = observer_->state();
 
   iterations_ = static_cast<int>(std::lround(config_.mpc.dt / dt_));
@@ -144,18 +134,13 @@ void QuadrupedMpcController::reset(const sim::ControllerContext& context,
   }
   // The MPC's body: the robot's mass, and an inertia per gait (mpc_inertia_source).
   const SingleRigidBodyConfig robot = singleRigidBodyFromRobot(*model_, sensors.q);
-  Eigen::Matrix3d base_inertia;
+  const Eigen::Matrix3d base_inertia = baseInertiaAboutCom(*model_, sensors.q);
+  // Each leg as a point mass at its CoM (the subtree of its first joint's body).
   std::array<Eigen::Matrix3d, kQuadrupedLegs> leg_inertia{};
   {
-    // The base body's own inertia about the whole-body CoM (parallel axes), base axes.
     RobotData nominal(*model_);
     forwardKinematics(*model_, nominal, Eigen::Isometry3d::Identity(), sensors.q);
     const Eigen::Vector3d com = centerOfMass(*model_, nominal);
-    const Body& base = model_->bodies().front();
-    const Eigen::Vector3d d = base.com - com;
-    base_inertia = base.inertia + base.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() -
-                                               d * d.transpose());
-    // Each leg as a point mass at its CoM (the subtree of its first joint's body).
     for (int i = 0; i < kQuadrupedLegs; ++i) {
       const int body = model_->jointBody(observer_->legJoints(i)[0]);
       const auto b = static_cast<std::size_t>(body);

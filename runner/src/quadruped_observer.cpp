@@ -74,18 +74,24 @@ QuadrupedObserver::QuadrupedObserver(const RobotModel& model,
   v_ = Eigen::VectorXd::Zero(model.nv());
 }
 
-EstimatorStatus QuadrupedObserver::reset(const sim::SensorData& sensors) {
-  if (sensors.feet.size() != forces_.size()) return EstimatorStatus::Failed;
+bool QuadrupedObserver::fillInput(const sim::SensorData& sensors, EstimatorInput& in) {
+  if (sensors.feet.size() != forces_.size()) return false;
   for (std::size_t i = 0; i < forces_.size(); ++i) {
-    if (!sensors.feet[i].force.allFinite()) return EstimatorStatus::Failed;
+    // The touch-down detection reads every foot sensor, whatever the estimator's trust source.
+    if (!sensors.feet[i].force.allFinite()) return false;
     forces_[i] = sensors.feet[i].force;
   }
-  EstimatorInput in;
   in.q = {sensors.q.data(), static_cast<std::size_t>(sensors.q.size())};
   in.qd = {sensors.qd.data(), static_cast<std::size_t>(sensors.qd.size())};
   in.gyro = sensors.imu.gyro;
   in.accel = sensors.imu.accel;
   in.foot_forces = forces_;
+  return true;
+}
+
+EstimatorStatus QuadrupedObserver::reset(const sim::SensorData& sensors) {
+  EstimatorInput in;
+  if (!fillInput(sensors, in)) return EstimatorStatus::Failed;
   const std::array<bool, kQuadrupedLegs> all = {true, true, true, true};
   in.contact_schedule = all;
   in.contact_trust = all_trusted_;
@@ -95,18 +101,8 @@ EstimatorStatus QuadrupedObserver::reset(const sim::SensorData& sensors) {
 
 EstimatorStatus QuadrupedObserver::update(const sim::SensorData& sensors, double dt,
                                           std::span<const double> trust) {
-  if (sensors.feet.size() != forces_.size()) return EstimatorStatus::Failed;
-  for (std::size_t i = 0; i < forces_.size(); ++i) {
-    // The touch-down detection reads every foot sensor, whatever the estimator's trust source.
-    if (!sensors.feet[i].force.allFinite()) return EstimatorStatus::Failed;
-    forces_[i] = sensors.feet[i].force;
-  }
   EstimatorInput in;
-  in.q = {sensors.q.data(), static_cast<std::size_t>(sensors.q.size())};
-  in.qd = {sensors.qd.data(), static_cast<std::size_t>(sensors.qd.size())};
-  in.gyro = sensors.imu.gyro;
-  in.accel = sensors.imu.accel;
-  in.foot_forces = forces_;
+  if (!fillInput(sensors, in)) return EstimatorStatus::Failed;
   in.contact_trust = trust;
   // A schedule for ContactSource::Schedule: the trust's support (or all feet without one).
   std::array<bool, kQuadrupedLegs> schedule = {true, true, true, true};

@@ -91,6 +91,9 @@ class QuadrupedObserver {
 
  private:
   EstimatorStatus observe(const sim::SensorData& sensors);
+  /// The estimator's input viewing `sensors` (and forces_); false for missing or non-finite
+  /// foot forces.
+  bool fillInput(const sim::SensorData& sensors, EstimatorInput& in);
 
   const RobotModel* model_;
   QuadrupedObserverConfig config_;
