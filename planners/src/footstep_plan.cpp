@@ -164,6 +164,10 @@ std::optional<PlanIssue> findIssue(const FootstepPlan& p) {
     const Footstep& s = p.steps[i];
     const std::string key = "steps[" + std::to_string(i) + "]";
     if (!finitePose(s.position, s.yaw)) return PlanIssue{key, pose_range};
+    if (!(std::abs(s.z) <= L::kMaxCoordinate)) {
+      return PlanIssue{key + ".z", "expected a height within +-" + num(L::kMaxCoordinate) +
+                                       " m, got " + num(s.z)};
+    }
     if (i > 0 && s.foot == p.steps[i - 1].foot) {
       return PlanIssue{key + ".foot",
                        std::string("expected '") +
@@ -331,6 +335,7 @@ void load(const ConfigNode& n, FootstepPlan& p) {
     step.foot = s.choice<Foot>("foot", kFootNames);
     s.required("position", step.position);
     s.required("yaw", step.yaw);
+    s.optional("z", step.z);
     p.steps.push_back(step);
   }
 
@@ -365,7 +370,9 @@ void save(ConfigWriter& w, const FootstepPlan& p) {
   w.beginList("steps");
   for (const Footstep& s : p.steps) {
     w.beginMap().write("foot", footName(s.foot)).write("position", s.position);
-    w.write("yaw", s.yaw).end();
+    w.write("yaw", s.yaw);
+    if (s.z != 0.0) w.write("z", s.z);
+    w.end();
   }
   w.end();
 }

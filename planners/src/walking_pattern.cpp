@@ -155,6 +155,10 @@ void sampleFootPoses(const StepSchedule& schedule, const FootTrajectories& feet,
       const FootState s = feet.evaluate(foot, phase, t);
       pattern.foot_pose[foot].col(k) << s.position, s.yaw;
     }
+    const SupportHeight h = feet.supportHeight(phase, t);
+    pattern.com_position(2, k) += h.z;
+    pattern.com_velocity(2, k) += h.rate;
+    pattern.com_acceleration(2, k) += h.acceleration;
   }
 }
 

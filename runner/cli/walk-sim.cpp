@@ -161,12 +161,14 @@ int run(const RunOptions& options) {
                             {"foot", f.foot == 0 ? "right" : "left"},
                             {"time", f.time},
                             {"position_error", f.position},
-                            {"yaw_error", f.yaw}});
+                            {"yaw_error", f.yaw},
+                            {"height_error", f.height}});
     }
     w["steps_planned"] = walking->plannedSteps();
     w["steps_measured"] = walking->footprints().size();
     w["max_landing_error"] = walking->maxPositionError();
     w["max_landing_yaw_error"] = walking->maxYawError();
+    w["max_landing_height_error"] = walking->maxHeightError();
     w["final_com_error"] = walking->finalComError(result.final_com);
     w["zmp_error_rms"] = walking->zmpErrorRms();
     w["zmp_error_max"] = walking->zmpErrorMax();

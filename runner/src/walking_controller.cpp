@@ -252,7 +252,8 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
   }
   const Eigen::Vector3d com =
       com_target_.comTarget(stabilizer_->command(), output_, s.com.head<2>(),
-                            s.com_velocity.head<2>(), s.omega, input_.reference.com_position.z(), dt_);
+                            s.com_velocity.head<2>(), s.omega,
+                            ground_ + input_.reference.com_position.z(), dt_);
   if (feet_admittance_) {
     feet_admittance_->update(output_.zmp, s.feet, s.soles, sole_size_, 2, dt_);
   }

@@ -10,6 +10,7 @@ namespace walk::runner {
 WalkingScore::WalkingScore(const FootstepPlan& plan, const Eigen::Isometry3d& right,
                            const Eigen::Isometry3d& left, double settle)
     : plan_(alignPlan(plan, right, left, plan.com_height)), schedule_(plan_), settle_(settle) {
+  ground_ = 0.5 * (right.translation().z() + left.translation().z());
   measure_at_.assign(plan_.steps.size(), -1.0);
   for (const SchedulePhase& phase : schedule_.phases()) {
     if (phase.swing >= 0 && phase.step >= 0) {
@@ -58,6 +59,7 @@ void WalkingScore::observe(double t, const Eigen::Isometry3d& right, const Eigen
     e.position = (pose.translation().head<2>() - step.position).norm();
     const double yaw = std::atan2(pose.linear()(1, 0), pose.linear()(0, 0));
     e.yaw = std::abs(std::remainder(yaw - step.yaw, 2.0 * M_PI));
+    e.height = std::abs(pose.translation().z() - (ground_ + step.z));
     footprints_.push_back(e);
     ++next_;
   }
@@ -72,6 +74,12 @@ double WalkingScore::maxPositionError() const {
 double WalkingScore::maxYawError() const {
   double m = 0.0;
   for (const auto& f : footprints_) m = std::max(m, f.yaw);
+  return m;
+}
+
+double WalkingScore::maxHeightError() const {
+  double m = 0.0;
+  for (const auto& f : footprints_) m = std::max(m, f.height);
   return m;
 }
 

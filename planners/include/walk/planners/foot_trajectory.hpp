@@ -3,7 +3,8 @@
 /// Trajectories of both feet over a footstep plan: fixed while in support, a SwingTrajectory
 /// (swing_trajectory.hpp: apex height, zero velocity at lift-off and touch-down) while swinging,
 /// with the yaw blended by the same quintic q(s) = 10 s^3 - 15 s^4 + 6 s^5 over the shortest
-/// angle, s = (t - t_lift-off) / single_support.
+/// angle, s = (t - t_lift-off) / single_support. Soles at their planned heights (FootPose::z):
+/// the swing apex lies swing_height above the higher of lift-off and touch-down.
 
 #include <Eigen/Core>
 #include <vector>
@@ -23,6 +24,13 @@ struct FootState {
   double yaw_acceleration = 0.0;                           ///< [rad/s^2]
 };
 
+/// Mean support height of a walk at one time and its rates (foot_trajectory.hpp).
+struct SupportHeight {
+  double z = 0.0;             ///< [m]
+  double rate = 0.0;          ///< [m/s]
+  double acceleration = 0.0;  ///< [m/s^2]
+};
+
 /// The swing trajectories of a schedule (immutable).
 class FootTrajectories {
  public:
@@ -31,6 +39,11 @@ class FootTrajectories {
   /// State of foot `foot` (0 right, 1 left) at time t in phase `phase_index` of the schedule.
   /// Never throws, allocates nothing.
   FootState evaluate(int foot, int phase_index, double t) const;
+  /// Mean support height: the mean of the two soles' planned heights (FootPose::z), the swing
+  /// foot's counted as lift-off height blended to its landing height by the same quintic q(s)
+  /// over the swing. Constant in double support, 0 throughout on flat plans. The CoM height of
+  /// the patterns follows it. Never throws, allocates nothing.
+  SupportHeight supportHeight(int phase_index, double t) const;
 
  private:
   const StepSchedule* schedule_;

@@ -25,10 +25,15 @@
 ///   steps:                     # in walking order; the feet alternate
 ///     - {foot: right, position: [0.2, -0.1], yaw: 0.0}
 ///     - {foot: left, position: [0.4, 0.1], yaw: 0.0}
+///     - {foot: right, position: [0.6, -0.1], yaw: 0.0, z: 0.05}  # optional sole height
 /// \endcode
 ///
-/// Positions are the sole centres on the ground (z = 0) in the world frame [m], yaw the foot
-/// heading about world z [rad]. Timeline: stand for initial_double_support with the ZMP at the
+/// Positions are the sole centres in the world frame [m], yaw the foot heading about world z
+/// [rad]. A step's optional `z` is the height of its (level) sole above the plan's ground, the
+/// plane of the initial feet (z = 0); absent it is 0, so 2-D plans load unchanged, and it is
+/// written only when non-zero. The generators plan the CoM and ZMP on the horizontal plane; the
+/// swing foot's apex lies swing_height above the higher of lift-off and touch-down, and the CoM
+/// height follows the mean support height (foot_trajectory.hpp). Timeline: stand for initial_double_support with the ZMP at the
 /// centre of the feet; for each step a double support of double_support (ZMP moves linearly
 /// to the stance foot) then a single support of single_support (ZMP at the stance foot, the
 /// other foot swings to the step); finally a double support of double_support (ZMP moves to the
@@ -55,6 +60,8 @@ struct FootPose {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   /// Heading about world z [rad].
   double yaw = 0.0;
+  /// Sole height above the plan's ground [m] (0 for the initial feet).
+  double z = 0.0;
 };
 
 /// One footstep: which foot lands where.
@@ -65,6 +72,8 @@ struct Footstep {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   /// Landing heading about world z [rad].
   double yaw = 0.0;
+  /// Landing sole height above the plan's ground [m] (key z, optional, default 0).
+  double z = 0.0;
 };
 
 /// Durations of the phases of the walk [s].

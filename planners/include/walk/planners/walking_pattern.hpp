@@ -59,7 +59,9 @@ ZmpErrorStats zmpErrorStats(const WalkingPattern& pattern);
 void requireFinite(const WalkingPattern& pattern, const std::string& generator);
 
 /// Fills pattern.foot_pose at the pattern's sample times from the feet's trajectories over the
-/// schedule. Allocates nothing, never throws.
+/// schedule, and adds the mean support height (FootTrajectories::supportHeight) and its rates
+/// to the CoM's z rows (call it once after the CoM was computed at constant height).
+/// Allocates nothing, never throws.
 void sampleFootPoses(const StepSchedule& schedule, const FootTrajectories& feet,
                      WalkingPattern& pattern);
 

@@ -17,6 +17,10 @@
 /// the last sample held after the end):
 ///  - reference: CoM position and velocity, the ZMP of the pattern's CoM motion, its DCM;
 ///  - sole targets: the pattern's foot pose (x, y, z above the initial sole height, yaw), level;
+///    the plan's step heights (Footstep::z) are heights above the initial soles, so stairs and
+///    slopes are walked from the plan alone, never from the simulator's terrain;
+///  - CoM height: the pattern's, which follows the plan's mean support height, above the
+///    initial soles;
 ///  - touch-down: a planned swing foot that already carries more than touchdown_force in the
 ///    second half of its swing (early contact) is not lowered further; a foot planned in
 ///    contact that carries less (late contact) keeps descending at touchdown_speed, at most

@@ -4,7 +4,9 @@
 /// anchored on the robot's true initial soles (alignPlan, walking_controller.hpp) and each
 /// footprint is measured where the foot truly stands `settle` seconds after its planned landing
 /// (the end of its swing phase, step_schedule.hpp):
-///   landing error = |p_true - p_plan| (horizontal) and |yaw_true - yaw_plan| (wrapped),
+///   landing error = |p_true - p_plan| (horizontal), |yaw_true - yaw_plan| (wrapped) and
+///   |z_true - (z_0 + z_plan)| (height; z_0 the mean height of the true initial soles, z_plan
+///   the step's planned height, Footstep::z),
 ///   final CoM error = |c_true(T) - m| (horizontal), m the midpoint of the plan's final feet;
 /// and, when built with a pattern generator, the ZMP error |p - p_ref| of the ZMP measured by
 /// the foot sensors at the true sole poses (GroundTruth::zmp) against the ZMP of the pattern's
@@ -30,6 +32,7 @@ struct FootprintError {
   double time = 0.0;       ///< when it was measured [s]
   double position = 0.0;   ///< horizontal landing error [m]
   double yaw = 0.0;        ///< |yaw error| [rad]
+  double height = 0.0;     ///< |height error| [m]
 };
 
 class WalkingScore {
@@ -57,6 +60,7 @@ class WalkingScore {
   /// Largest landing errors over the footprints measured so far.
   double maxPositionError() const;
   double maxYawError() const;
+  double maxHeightError() const;
   /// Steps of the plan, and how many were measured.
   int plannedSteps() const { return static_cast<int>(plan_.steps.size()); }
   /// |c_xy - midpoint of the plan's final feet| [m].
@@ -67,6 +71,7 @@ class WalkingScore {
   FootstepPlan plan_;
   StepSchedule schedule_;
   double settle_;
+  double ground_ = 0.0;  ///< mean height of the true initial soles [m]
   std::vector<double> measure_at_;  ///< per plan step
   std::vector<FootprintError> footprints_;
   std::size_t next_ = 0;
