@@ -1,0 +1,116 @@
+// Footstep plans with per-step sole heights (Footstep::z): 2-D plans load unchanged and write
+// no heights, heights round-trip and are checked, and both pattern generators carry them: the
+// stance soles at their planned heights, the swing apex swing_height above the higher end, and
+// the CoM height following the mean support height.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "walk/core/error.hpp"
+#include "walk/planners/footstep_plan.hpp"
+#include "walk/planners/pattern_generator.hpp"
+#include "walk/planners/step_schedule.hpp"
+
+namespace {
+
+const std::string kPlans = std::string(WALK_SOURCE_DIR) + "/planners/plans/";
+
+TEST(FootstepHeights, TwoDimensionalPlansHaveZeroHeightsAndWriteNone) {
+  const walk::FootstepPlan plan = walk::loadFootstepPlan(kPlans + "default.yaml");
+  for (const walk::Footstep& s : plan.steps) EXPECT_EQ(s.z, 0.0);
+  EXPECT_EQ(walk::footstepPlanToYaml(plan).find("z:"), std::string::npos);
+}
+
+TEST(FootstepHeights, StairsPlanRoundTripsItsHeights) {
+  const walk::FootstepPlan plan = walk::loadFootstepPlan(kPlans + "stairs_up.yaml");
+  ASSERT_EQ(plan.steps.size(), 8u);
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    EXPECT_NEAR(plan.steps[i].z, 0.05 * static_cast<double>(i / 2 + 1), 1e-12) << i;
+  }
+  const std::string yaml = walk::footstepPlanToYaml(plan);
+  const std::string path = std::string(WALK_BINARY_DIR) + "/test_footstep_heights.yaml";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs(yaml.c_str(), f);
+    std::fclose(f);
+  }
+  const walk::FootstepPlan again = walk::loadFootstepPlan(path);
+  ASSERT_EQ(again.steps.size(), plan.steps.size());
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) EXPECT_EQ(again.steps[i].z, plan.steps[i].z);
+  // An override sets one step's height; a non-numeric height is an error naming the key.
+  const walk::FootstepPlan raised =
+      walk::loadFootstepPlan(kPlans + "default.yaml", {"steps[2].z=0.03"});
+  EXPECT_DOUBLE_EQ(raised.steps[2].z, 0.03);
+  EXPECT_EQ(raised.steps[1].z, 0.0);
+  try {
+    walk::loadFootstepPlan(kPlans + "default.yaml", {"steps[1].z=high"});
+    FAIL() << "accepted a non-numeric height";
+  } catch (const walk::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("steps[1].z"), std::string::npos) << e.what();
+  }
+  walk::FootstepPlan bad = plan;
+  bad.steps[3].z = std::numeric_limits<double>::quiet_NaN();
+  try {
+    walk::validate(bad);
+    FAIL() << "accepted a NaN height";
+  } catch (const walk::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("steps[3].z"), std::string::npos) << e.what();
+  }
+}
+
+class EveryGenerator : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryGenerator, PatternCarriesTheHeights) {
+  for (const char* name : {"stairs_up.yaml", "stairs_down.yaml"}) {
+    const walk::FootstepPlan plan = walk::loadFootstepPlan(kPlans + name);
+    const auto generator = walk::makePatternGenerator(GetParam(), plan);
+    generator->generate();
+    const walk::WalkingPattern& p = generator->pattern();
+    const walk::StepSchedule schedule(plan);
+    int phase = 0;
+    double apex[2] = {-1e9, -1e9};
+    double previous_com_z = p.com_position(2, 0);
+    const double direction = plan.steps.back().z > 0 ? 1.0 : -1.0;
+    for (Eigen::Index k = 0; k < p.size(); ++k) {
+      const double t = p.time(k);
+      phase = schedule.phaseAt(t, phase);
+      const walk::SchedulePhase& ph = schedule.phases()[static_cast<std::size_t>(phase)];
+      double support = 0.0;
+      for (int foot = 0; foot < 2; ++foot) {
+        const double z = p.foot_pose[foot](2, k);
+        if (ph.swing == foot) {
+          // Never below the lower end, and the apex checked per swing below.
+          EXPECT_GE(z, std::min(ph.feet[foot].z, ph.landing.z) - 1e-12) << name << " t " << t;
+          apex[foot] = std::max(apex[foot], z);
+          const bool end = t + plan.sample_period > ph.start + ph.duration;
+          if (end) {
+            EXPECT_GE(apex[foot], std::max(ph.feet[foot].z, ph.landing.z) + plan.swing_height - 1e-3)
+                << name << " swing ending at " << t;
+            apex[foot] = -1e9;
+          }
+        } else {
+          EXPECT_NEAR(z, ph.feet[foot].z, 1e-12) << name << " stance foot at t " << t;
+          support += 0.5 * z;
+        }
+      }
+      // The CoM height moves monotonically with the stairs and is com_height above the mean
+      // support in double support.
+      const double com_z = p.com_position(2, k);
+      EXPECT_GE(direction * (com_z - previous_com_z), -1e-12) << name << " t " << t;
+      previous_com_z = com_z;
+      if (ph.swing < 0) EXPECT_NEAR(com_z, plan.com_height + support, 1e-12) << name << " t " << t;
+    }
+    const double final_mean = 0.5 * (schedule.finalFoot(0).z + schedule.finalFoot(1).z);
+    EXPECT_NEAR(p.com_position(2, p.size() - 1), plan.com_height + final_mean, 1e-12) << name;
+    EXPECT_NEAR(std::abs(final_mean), 0.2, 1e-12) << name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Planners, EveryGenerator,
+                         ::testing::ValuesIn(walk::patternGeneratorNames()));
+
+}  // namespace

@@ -1,0 +1,66 @@
+// The `walking` controller up 5 cm stairs in ODE (sim/scenarios/biped_stairs.yaml), from a plan
+// with per-step sole heights (planners/plans/stairs_up.yaml, the first 4 steps: two treads,
+// 10 cm up), scored from the simulator's ground truth (walking_score.hpp): no fall, every
+// footprint within 1 cm horizontally and 2 degrees of the plan and within 5 mm of its planned
+// height (a foot that caught a riser edge or was planned flat lands 5 cm off), the final CoM
+// within 2 cm of the final feet's midpoint and 10 cm higher than at the start (within 1 cm).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "sim/sim_test_support.hpp"
+#include "walk/runner/controllers.hpp"
+#include "walk/runner/walking_controller.hpp"
+#include "walk/runner/walking_score.hpp"
+#include "walk/sim/scenario.hpp"
+#include "walk/sim/simulation.hpp"
+
+namespace walk::runner {
+namespace {
+
+const std::string kScenario = std::string(WALK_SOURCE_DIR) + "/sim/scenarios/biped_stairs.yaml";
+
+// 4 steps: 1.6 s initial double support, 4 x (0.8 + 0.2) s, 0.2 s final transfer, 1 s standing.
+constexpr double kFourStepDuration = 1.6 + 4 * 1.0 + 0.2 + 1.0;
+
+TEST(WalkingStairs, ClimbsTwoTreadsOfFiveCentimetres) {
+  sim::Scenario sc =
+      sim::loadScenario(kScenario, controllerRegistry(), &sim::test::shippedPosture,
+                        {"controller.config.steps=4", "duration=" + std::to_string(kFourStepDuration),
+                         "log.rate=100"});
+  sim::Simulation sim(sc.setup, std::move(sc.controller));
+  const int right = sim.robot().linkIndex("r_sole"), left = sim.robot().linkIndex("l_sole");
+  const auto& walker = dynamic_cast<const WalkingController&>(sim.controller());
+  // The plan carries the heights: 5 cm per tread, two feet per tread.
+  ASSERT_EQ(walker.plan().steps.size(), 4u);
+  EXPECT_NEAR(walker.plan().steps[3].z, 0.10, 1e-12);
+  WalkingScore score(walker.loadedPlan(), sim.robot().linkPose(right), sim.robot().linkPose(left));
+  const double t0 = sim.sensors().time;
+  while (sim.step()) {
+    score.observe(sim.world().time() - t0, sim.robot().linkPose(right), sim.robot().linkPose(left));
+  }
+  const sim::RunResult& r = sim.result();
+  ASSERT_EQ(r.status, sim::RunStatus::Completed) << r.message;
+  EXPECT_FALSE(r.fell);
+  ASSERT_EQ(score.footprints().size(), 4u);
+  for (const FootprintError& f : score.footprints()) {
+    std::printf("stairs step %d (%s): landing error %.2f mm, yaw %.3f deg, height %.2f mm\n",
+                f.step, f.foot == 0 ? "right" : "left", 1e3 * f.position, f.yaw * 180.0 / M_PI,
+                1e3 * f.height);
+    EXPECT_LT(f.position, 0.01) << "step " << f.step;
+    EXPECT_LT(f.yaw, 2.0 * M_PI / 180.0) << "step " << f.step;
+    EXPECT_LT(f.height, 0.005) << "step " << f.step;
+  }
+  const Eigen::Vector3d com = sim.groundTruth().com;  // the run's last step
+  const double com_z0 = r.initial_com.z();
+  std::printf("stairs: final CoM %.2f mm from the final feet's midpoint, %.2f mm up\n",
+              1e3 * score.finalComError(com), 1e3 * (com.z() - com_z0));
+  EXPECT_LT(score.finalComError(com), 0.02);
+  EXPECT_NEAR(com.z() - com_z0, 0.10, 0.01);
+}
+
+}  // namespace
+}  // namespace walk::runner
