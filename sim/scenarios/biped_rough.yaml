@@ -7,7 +7,9 @@
 # Status (issue 12): does not walk yet. Seed 1 fails after 1 step, seeds 2 and 3 already while
 # standing (at 1.05 s and 1.34 s): the estimated CoM leaves the pattern by more than
 # tracking_limit (0.05 m). The 0.19 m soles straddle tile edges (0.2 m cells, edges on x = 0
-# and y = +-0.1 m), so the robot starts rocking on uneven support.
+# and y = 0, +-0.2 m), so the robot starts rocking on uneven support. With
+# --set terrain.rough_cell=0.3 --set terrain.rough_extent=6.3 both initial soles stand on one
+# tile and the robot stands, but fails the same way after 1-3 steps (seeds 1-3).
 name: biped_rough
 duration: 14.0
 seed: 1
