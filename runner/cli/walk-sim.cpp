@@ -40,6 +40,8 @@
 #include "walk/runner/walking_score.hpp"
 #include "walk/runner/quadruped_mpc_controller.hpp"
 #include "walk/runner/quadruped_score.hpp"
+#include "walk/runner/quadruped_balance_controller.hpp"
+#include "walk/runner/quadruped_pose_score.hpp"
 #include "walk/runner/experiments.hpp"
 #include "walk/runner/run_plan.hpp"
 #include "walk/sim/csv_log.hpp"
@@ -146,6 +148,17 @@ int run(const RunOptions& options) {
       quadruped->observe(s.world().time() - t0, h, s.robot());
     });
   }
+  // A standing quadruped's pose tracking against its schedule (quadruped_pose_score.hpp).
+  std::optional<walk::runner::QuadrupedPoseScore> pose;
+  if (const auto* b =
+          dynamic_cast<const walk::runner::QuadrupedBalanceController*>(&sim.controller())) {
+    pose.emplace(b->config().commands, scenario.setup.run.duration, 0.4,
+                 b->config().observer.estimator.foot_contact_height);
+    const double t0 = sim.world().time();
+    sim.setStepObserver([&pose, t0](walk::sim::Simulation& s) {
+      pose->observe(s.world().time() - t0, s.robot());
+    });
+  }
   walk::sim::RunResult result;
   {
     ProgressBar bar;
@@ -202,6 +215,26 @@ int run(const RunOptions& options) {
     nlohmann::ordered_json e = extra.empty() ? nlohmann::ordered_json::object()
                                              : nlohmann::ordered_json::parse(extra);
     e["quadruped"] = qj;
+    extra = e.dump();
+  }
+  if (pose) {
+    nlohmann::ordered_json pj, segments = nlohmann::ordered_json::array();
+    for (const auto& g : pose->segments()) {
+      segments.push_back(
+          {{"from", g.from},
+           {"to", g.to},
+           {"commanded_rpy", {g.commanded_rpy.x(), g.commanded_rpy.y(), g.commanded_rpy.z()}},
+           {"commanded_height", g.commanded_height},
+           {"max_rpy_error", {g.max_rpy_error.x(), g.max_rpy_error.y(), g.max_rpy_error.z()}},
+           {"max_height_error", g.max_height_error}});
+    }
+    pj["max_roll_pitch_error"] = pose->maxRollPitchError();
+    pj["max_yaw_error"] = pose->maxYawError();
+    pj["max_height_error"] = pose->maxHeightError();
+    pj["segments"] = segments;
+    nlohmann::ordered_json e = extra.empty() ? nlohmann::ordered_json::object()
+                                             : nlohmann::ordered_json::parse(extra);
+    e["quadruped_pose"] = pj;
     extra = e.dump();
   }
   out << walk::sim::summaryJson(scenario, result, log ? csv : "", extra);
