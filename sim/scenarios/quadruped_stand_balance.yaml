@@ -5,7 +5,8 @@
 # The reference moves to each pose rate-limited and filtered (controller.config.reference).
 # Measured (seeds 1-3; largest |error| from the ground truth over the last 0.4 s of each
 # command, yaw relative to the start, height relative to the starting CoM height): roll and
-# pitch at most 0.010 rad, yaw at most 0.027 rad, height at most 2.4 mm.
+# pitch at most 0.010 rad, yaw at most 0.027 rad, height at most 2.4 mm. walk-sim writes these
+# errors per command into the run summary's `quadruped_pose` section (quadruped_pose_score.hpp).
 name: quadruped_stand_balance
 duration: 9.5
 seed: 1
