@@ -39,6 +39,10 @@
 // computed once per swing leg per tick for the swing feed-forward Lambda
 // (legOperationalSpaceInertia -> legMassMatrix -> massMatrix) 24 %, the MPC solves 1 %, the
 // rest of the controller 4 %; sensors, actuators and the rest 3 %.
+// After legMassMatrix was made to sum the leg's own columns only (13:23 UTC, quiet machine,
+// load average 0.8, medians of 5): tick/all 23.9 us (p50 21.9, p99 49.5), tick/mpc 47.5 us
+// (p50 45.1, p99 73.8), tick/leg 23.1 us (p50 22.0, p99 46.9); real-time factor 20.9x,
+// controller 50 % of it.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

@@ -30,6 +30,8 @@
 // IK 10 %; state observer 6 %), sensors, actuators, scoring and the rest 3 %. The former
 // QuickStep setting (8 sweeps, sor 1.0, warm start 0.9) runs ~2.6x faster but does not walk
 // the plan (the controller stops at 3.2 s, CoM off the pattern).
+// On a quiet machine (13:24 UTC, load average 0.9, medians of 5): tick 22.3 us / 22.7 us,
+// tick_in_loop 32.6 us / 32.6 us, real-time factor 8.8x / 8.8x, controller 26 % of it.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
