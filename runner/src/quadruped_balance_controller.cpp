@@ -190,35 +190,19 @@ void QuadrupedBalanceController::reset(const sim::ControllerContext& context,
   qp_status_ = 0;
   tick_ = 0;
   tau_ = Eigen::VectorXd::Zero(n);
-  effort_ = context.robot.effort_limits;
-  command_ = sim::JointCommand::zero(sensors.q);
-  command_.kd.setConstant(config_.joint_damping);
+  output_.reset("quadruped_balance", sensors.q, context.robot.effort_limits,
+                config_.joint_damping, config_.failure_damping);
   references_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(referenceNames().size()));
-  failed_ = false;
-  failure_.clear();
-}
-
-sim::ControlStatus QuadrupedBalanceController::fail(const char* why,
-                                                    sim::JointCommand& command) {
-  if (!failed_) {
-    failed_ = true;
-    failure_ = std::string("controller quadruped_balance: ") + why;  // once: allocation accepted
-    command_.tau.setZero();
-    command_.kp.setZero();
-    command_.kd.setConstant(config_.failure_damping);
-  }
-  command = command_;
-  return sim::ControlStatus::Failed;
 }
 
 sim::ControlStatus QuadrupedBalanceController::update(const sim::SensorData& sensors,
                                                       sim::JointCommand& command) {
-  command = command_;
-  if (failed_) return sim::ControlStatus::Failed;
+  command = output_.command();
+  if (output_.failed()) return sim::ControlStatus::Failed;
 
   // State: a foot's measurement is trusted while its sensor saw contact at the last tick.
   if (observer_->update(sensors, dt_, trust_) != EstimatorStatus::Ok) {
-    return fail("state estimation failed (non-finite or missing sensor data)", command);
+    return output_.fail("state estimation failed (non-finite or missing sensor data)", command);
   }
   const QuadrupedState& s = observer_->state();
   for (int i = 0; i < kQuadrupedLegs; ++i) {
@@ -226,7 +210,7 @@ sim::ControlStatus QuadrupedBalanceController::update(const sim::SensorData& sen
   }
   const Eigen::Matrix3d& R = s.base.linear();
   if (std::acos(std::clamp(R(2, 2), -1.0, 1.0)) > config_.max_tilt) {
-    return fail("the base tilted beyond max_tilt (a fall)", command);
+    return output_.fail("the base tilted beyond max_tilt (a fall)", command);
   }
 
   // The reference: the command's pose, rate-limited, then a critically damped second-order
@@ -267,7 +251,7 @@ sim::ControlStatus QuadrupedBalanceController::update(const sim::SensorData& sen
   const QpStatus status = qp_->solveBalance(set, wrench_, config_.weights, forces_);
   qp_status_ = static_cast<int>(status);
   if (status != QpStatus::Optimal || !forces_.point_forces.allFinite()) {
-    return fail("the balance QP was not solved", command);
+    return output_.fail("the balance QP was not solved", command);
   }
 
   // Leg torques: every leg in stance.
@@ -277,9 +261,7 @@ sim::ControlStatus QuadrupedBalanceController::update(const sim::SensorData& sen
                   config_.stance_damping, tau_);
   }
   ++tick_;
-  if (!tau_.allFinite()) return fail("non-finite joint torques", command);
-  command_.tau = tau_.cwiseMax(-effort_).cwiseMin(effort_);
-  command = command_;
+  if (output_.apply(tau_, command) != sim::ControlStatus::Ok) return sim::ControlStatus::Failed;
 
   // References.
   Eigen::Index r = 0;

@@ -234,24 +234,9 @@ void QuadrupedMpcController::reset(const sim::ControllerContext& context,
   mpc_failures_ = 0;
   last_mpc_status_ = 0;
   tau_ = Eigen::VectorXd::Zero(n);
-  effort_ = context.robot.effort_limits;
-  command_ = sim::JointCommand::zero(sensors.q);
-  command_.kd.setConstant(config_.joint_damping);
+  output_.reset("quadruped_mpc", sensors.q, context.robot.effort_limits, config_.joint_damping,
+                config_.failure_damping);
   references_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(referenceNames().size()));
-  failed_ = false;
-  failure_.clear();
-}
-
-sim::ControlStatus QuadrupedMpcController::fail(const char* why, sim::JointCommand& command) {
-  if (!failed_) {
-    failed_ = true;
-    failure_ = std::string("controller quadruped_mpc: ") + why;  // once: allocation accepted
-    command_.tau.setZero();
-    command_.kp.setZero();
-    command_.kd.setConstant(config_.failure_damping);
-  }
-  command = command_;
-  return sim::ControlStatus::Failed;
 }
 
 void QuadrupedMpcController::fitGround() {
@@ -322,8 +307,8 @@ void QuadrupedMpcController::solveMpc() {
 
 sim::ControlStatus QuadrupedMpcController::update(const sim::SensorData& sensors,
                                                   sim::JointCommand& command) {
-  command = command_;
-  if (failed_) return sim::ControlStatus::Failed;
+  command = output_.command();
+  if (output_.failed()) return sim::ControlStatus::Failed;
 
   // Contact trust following the planned phase: ramps over trust_window at both ends.
   const double w = config_.trust_window;
@@ -339,11 +324,11 @@ sim::ControlStatus QuadrupedMpcController::update(const sim::SensorData& sensors
     trust_[static_cast<std::size_t>(i)] = t;
   }
   if (observer_->update(sensors, dt_, trust_) != EstimatorStatus::Ok) {
-    return fail("state estimation failed (non-finite or missing sensor data)", command);
+    return output_.fail("state estimation failed (non-finite or missing sensor data)", command);
   }
   const QuadrupedState& s = observer_->state();
   if (std::acos(std::clamp(s.base.linear()(2, 2), -1.0, 1.0)) > config_.max_tilt) {
-    return fail("the base tilted beyond max_tilt (a fall)", command);
+    return output_.fail("the base tilted beyond max_tilt (a fall)", command);
   }
 
   // The command, ramped; the gait switched at the next cycle boundary.
@@ -444,9 +429,7 @@ sim::ControlStatus QuadrupedMpcController::update(const sim::SensorData& sensors
   scheduler_.advance(dt_);
   ++tick_;
 
-  if (!tau_.allFinite()) return fail("non-finite joint torques", command);
-  command_.tau = tau_.cwiseMax(-effort_).cwiseMin(effort_);
-  command = command_;
+  if (output_.apply(tau_, command) != sim::ControlStatus::Ok) return sim::ControlStatus::Failed;
 
   // References.
   Eigen::Index r = 0;

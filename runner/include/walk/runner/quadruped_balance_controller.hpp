@@ -59,6 +59,7 @@
 #include <vector>
 
 #include "walk/core/wrench/contact_force_distribution.hpp"
+#include "walk/runner/damped_torque_command.hpp"
 #include "walk/runner/quadruped_command.hpp"
 #include "walk/runner/quadruped_leg_control.hpp"
 #include "walk/runner/quadruped_observer.hpp"
@@ -120,7 +121,7 @@ class QuadrupedBalanceController final : public sim::Controller {
   sim::ControlStatus update(const sim::SensorData& sensors, sim::JointCommand& command) override;
   std::vector<std::string> referenceNames() const override;
   const Eigen::VectorXd& references() const override { return references_; }
-  std::string failureMessage() const override { return failure_; }
+  std::string failureMessage() const override { return output_.failure(); }
 
   const QuadrupedBalanceConfig& config() const { return config_; }
   const QuadrupedObserver& observer() const { return *observer_; }
@@ -138,7 +139,6 @@ class QuadrupedBalanceController final : public sim::Controller {
  private:
   using Vector6 = Eigen::Matrix<double, 6, 1>;
 
-  sim::ControlStatus fail(const char* why, sim::JointCommand& command);
   /// The unfiltered pose [p; rpy] of a command (estimator frame).
   Vector6 commandedPose(const QuadrupedCommand& c) const;
 
@@ -164,11 +164,9 @@ class QuadrupedBalanceController final : public sim::Controller {
   Vector6 rate_ = Vector6::Zero();    ///< its rate [pd_d; rpy_d_dot]
   Vector6 wrench_ = Vector6::Zero();  ///< b_d
   int qp_status_ = 0;
-  Eigen::VectorXd tau_, effort_;
-  sim::JointCommand command_;
+  Eigen::VectorXd tau_;
+  DampedTorqueCommand output_;
   Eigen::VectorXd references_;
-  std::string failure_;
-  bool failed_ = false;
 };
 
 }  // namespace walk::runner

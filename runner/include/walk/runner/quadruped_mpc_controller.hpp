@@ -50,6 +50,7 @@
 #include "walk/planners/foot_placement.hpp"
 #include "walk/planners/gait_scheduler.hpp"
 #include "walk/planners/swing_trajectory.hpp"
+#include "walk/runner/damped_torque_command.hpp"
 #include "walk/runner/quadruped_command.hpp"
 #include "walk/runner/quadruped_leg_control.hpp"
 #include "walk/runner/quadruped_observer.hpp"
@@ -120,7 +121,7 @@ class QuadrupedMpcController final : public sim::Controller {
   sim::ControlStatus update(const sim::SensorData& sensors, sim::JointCommand& command) override;
   std::vector<std::string> referenceNames() const override;
   const Eigen::VectorXd& references() const override { return references_; }
-  std::string failureMessage() const override { return failure_; }
+  std::string failureMessage() const override { return output_.failure(); }
 
   const QuadrupedMpcConfig& config() const { return config_; }
   const QuadrupedObserver& observer() const { return *observer_; }
@@ -137,7 +138,6 @@ class QuadrupedMpcController final : public sim::Controller {
  private:
   enum class LegMode { Stance, Swing, EarlyContact, LateContact };
 
-  sim::ControlStatus fail(const char* why, sim::JointCommand& command);
   void solveMpc();
   void fitGround();
   double groundHeight(double x, double y) const {
@@ -177,11 +177,9 @@ class QuadrupedMpcController final : public sim::Controller {
   std::array<Eigen::Vector3d, kQuadrupedLegs> target_{};      ///< foot target of the tick
   std::array<Eigen::Vector3d, kQuadrupedLegs> foothold_{};
   Eigen::Vector3d plane_ = Eigen::Vector3d::Zero();
-  Eigen::VectorXd tau_, effort_;
-  sim::JointCommand command_;
+  Eigen::VectorXd tau_;
+  DampedTorqueCommand output_;
   Eigen::VectorXd references_;
-  std::string failure_;
-  bool failed_ = false;
 };
 
 }  // namespace walk::runner
