@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "runner/walking_test_support.hpp"
 #include "sim/sim_test_support.hpp"
 #include "support/allocation_counter.hpp"
 #include "walk/core/error.hpp"
@@ -43,13 +44,9 @@ TEST_P(EveryGenerator, WalksFourStepsOntoThePlan) {
   sim::Scenario sc = scenario({"controller.config.steps=4", "controller.config.generator=" + GetParam(),
                                "duration=" + std::to_string(kFourStepDuration), "log.rate=100"});
   sim::Simulation sim(sc.setup, std::move(sc.controller));
-  const int right = sim.robot().linkIndex("r_sole"), left = sim.robot().linkIndex("l_sole");
   const auto& walker = dynamic_cast<const WalkingController&>(sim.controller());
-  WalkingScore score(walker.loadedPlan(), sim.robot().linkPose(right), sim.robot().linkPose(left));
-  const double t0 = sim.sensors().time;
-  while (sim.step()) {
-    score.observe(sim.world().time() - t0, sim.robot().linkPose(right), sim.robot().linkPose(left));
-  }
+  const auto scored = walk::test::walkScored(sim);
+  const WalkingScore& score = *scored;
   const sim::RunResult& r = sim.result();
   ASSERT_EQ(r.status, sim::RunStatus::Completed) << r.message;
   EXPECT_FALSE(r.fell);

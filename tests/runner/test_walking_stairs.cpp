@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "runner/walking_test_support.hpp"
 #include "sim/sim_test_support.hpp"
 #include "walk/runner/controllers.hpp"
 #include "walk/runner/walking_controller.hpp"
@@ -32,16 +33,12 @@ TEST(WalkingStairs, ClimbsTwoTreadsOfFiveCentimetres) {
                         {"controller.config.steps=4", "duration=" + std::to_string(kFourStepDuration),
                          "log.rate=100"});
   sim::Simulation sim(sc.setup, std::move(sc.controller));
-  const int right = sim.robot().linkIndex("r_sole"), left = sim.robot().linkIndex("l_sole");
   const auto& walker = dynamic_cast<const WalkingController&>(sim.controller());
   // The plan carries the heights: 5 cm per tread, two feet per tread.
   ASSERT_EQ(walker.plan().steps.size(), 4u);
   EXPECT_NEAR(walker.plan().steps[3].z, 0.10, 1e-12);
-  WalkingScore score(walker.loadedPlan(), sim.robot().linkPose(right), sim.robot().linkPose(left));
-  const double t0 = sim.sensors().time;
-  while (sim.step()) {
-    score.observe(sim.world().time() - t0, sim.robot().linkPose(right), sim.robot().linkPose(left));
-  }
+  const auto scored = walk::test::walkScored(sim);
+  const WalkingScore& score = *scored;
   const sim::RunResult& r = sim.result();
   ASSERT_EQ(r.status, sim::RunStatus::Completed) << r.message;
   EXPECT_FALSE(r.fell);

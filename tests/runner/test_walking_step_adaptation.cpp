@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "runner/walking_test_support.hpp"
 #include "sim/sim_test_support.hpp"
 #include "support/allocation_counter.hpp"
 #include "walk/core/error.hpp"
@@ -51,12 +52,8 @@ TEST(WalkingStepAdaptation, SurvivesAPushTheFixedPlanDoesNot) {
   sim::Scenario sc = scenario(true, true);
   sim::Simulation sim(sc.setup, std::move(sc.controller));
   const auto& walker = dynamic_cast<const WalkingController&>(sim.controller());
-  const int right = sim.robot().linkIndex("r_sole"), left = sim.robot().linkIndex("l_sole");
-  WalkingScore score(walker.loadedPlan(), sim.robot().linkPose(right), sim.robot().linkPose(left));
-  const double t0 = sim.sensors().time;
-  while (sim.step()) {
-    score.observe(sim.world().time() - t0, sim.robot().linkPose(right), sim.robot().linkPose(left));
-  }
+  const auto scored = walk::test::walkScored(sim);
+  const WalkingScore& score = *scored;
   const sim::RunResult& r = sim.result();
   ASSERT_EQ(r.status, sim::RunStatus::Completed) << r.message;
   EXPECT_FALSE(r.fell);
@@ -88,12 +85,8 @@ TEST(WalkingStepAdaptation, ChangesNothingWithoutAPush) {
   sim::Scenario sc = scenario(true, false);
   sim::Simulation sim(sc.setup, std::move(sc.controller));
   const auto& walker = dynamic_cast<const WalkingController&>(sim.controller());
-  const int right = sim.robot().linkIndex("r_sole"), left = sim.robot().linkIndex("l_sole");
-  WalkingScore score(walker.loadedPlan(), sim.robot().linkPose(right), sim.robot().linkPose(left));
-  const double t0 = sim.sensors().time;
-  while (sim.step()) {
-    score.observe(sim.world().time() - t0, sim.robot().linkPose(right), sim.robot().linkPose(left));
-  }
+  const auto scored = walk::test::walkScored(sim);
+  const WalkingScore& score = *scored;
   ASSERT_EQ(sim.result().status, sim::RunStatus::Completed) << sim.result().message;
   EXPECT_EQ(walker.stepAdaptation()->reanchors(), 0);
   EXPECT_EQ(walker.stepAdaptation()->advance(), 0.0);

@@ -1,0 +1,25 @@
+#pragma once
+// Runs a `walking` simulation to its end while scoring the walk from the ground truth: the
+// controller's plan anchored on the true initial soles (r_sole, l_sole), every footprint
+// measured from the true sole poses after each step (walking_score.hpp).
+#include <memory>
+
+#include "walk/runner/walking_controller.hpp"
+#include "walk/runner/walking_score.hpp"
+#include "walk/sim/simulation.hpp"
+
+namespace walk::test {
+
+inline std::unique_ptr<runner::WalkingScore> walkScored(sim::Simulation& sim) {
+  const int right = sim.robot().linkIndex("r_sole"), left = sim.robot().linkIndex("l_sole");
+  const auto& walker = dynamic_cast<const runner::WalkingController&>(sim.controller());
+  auto score = std::make_unique<runner::WalkingScore>(
+      walker.loadedPlan(), sim.robot().linkPose(right), sim.robot().linkPose(left));
+  const double t0 = sim.sensors().time;
+  while (sim.step()) {
+    score->observe(sim.world().time() - t0, sim.robot().linkPose(right), sim.robot().linkPose(left));
+  }
+  return score;
+}
+
+}  // namespace walk::test
