@@ -29,6 +29,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "runner/quadruped_test_support.hpp"
 #include "sim/sim_test_support.hpp"
 #include "walk/core/math/rpy.hpp"
 #include "walk/runner/controllers.hpp"
@@ -132,21 +133,7 @@ TEST(QuadrupedBalance, NaNSensorValueStopsWithADampingCommand) {
     auto s = standing({"duration=1"});
     walk::sim::Simulation sim(s.setup, std::move(s.controller));
     for (int k = 0; k < 200; ++k) ASSERT_TRUE(sim.step());
-    auto& controller = controllerOf(sim);
-    walk::sim::SensorData bad = sim.sensors();
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    if (std::string(what) == "encoder") bad.q(4) = nan;
-    if (std::string(what) == "gyro") bad.imu.gyro.y() = nan;
-    if (std::string(what) == "force") bad.feet[2].force.z() = nan;
-    walk::sim::JointCommand command = walk::sim::JointCommand::zero(sim.sensors().q);
-    EXPECT_EQ(controller.update(bad, command), walk::sim::ControlStatus::Failed) << what;
-    EXPECT_NE(controller.failureMessage().find("state estimation failed"), std::string::npos);
-    EXPECT_TRUE(command.tau.allFinite()) << what;
-    EXPECT_EQ(command.tau.norm(), 0.0) << what;
-    EXPECT_GT(command.kd.minCoeff(), 0.0) << what;  // damping, no stiffness
-    EXPECT_EQ(command.kp.norm(), 0.0) << what;
-    // It stays failed on good data.
-    EXPECT_EQ(controller.update(sim.sensors(), command), walk::sim::ControlStatus::Failed);
+    walk::test::expectNaNStopsWithDamping(controllerOf(sim), sim.sensors(), what);
   }
 }
 
