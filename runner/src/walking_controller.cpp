@@ -31,6 +31,7 @@ void load(const ConfigNode& node, WalkingConfig& config) {
   node.optional("stabilizer", config.stabilizer);
   node.optional("observer", config.observer);
   loadPositionLayer(node, config.layer);
+  if (const auto z = node.optionalChild("zmp_tracking")) load(*z, config.zmp_tracking);
   node.optional("feedforward", config.feedforward);
   node.optional("tracking_limit", config.tracking_limit, NumberCheck::between(1e-3, 10.0));
   if (const auto t = node.optionalChild("touchdown")) {
@@ -127,7 +128,7 @@ void WalkingController::reset(const sim::ControllerContext& context,
                                        "controller.config.stabilizer");
   const bool zmp_command = stabilizer_->command() == StabilizerCommand::Zmp;
   feet_admittance_.reset();
-  if (config_.layer.foot_admittance_enabled.value_or(zmp_command)) {
+  if (config_.layer.foot_admittance_enabled.value_or(false)) {
     feet_admittance_ = std::make_unique<FootAdmittance>(config_.layer.foot_admittance);
   }
   IkSettings ik;
@@ -158,8 +159,13 @@ void WalkingController::reset(const sim::ControllerContext& context,
   phase_hint_ = 0;
   t0_ = sensors.time;
   base_target_ = s.base;
-  com_target_ = LipmComTarget(config_.layer.max_com_offset);
-  com_target_.reset(s.com.head<2>(), Eigen::Vector2d::Zero());
+  zmp_tracking_.reset();
+  if (zmp_command) {
+    zmp_tracking_ = std::make_unique<ZmpTracking>(config_.zmp_tracking, config_.layer.max_com_offset,
+                                                  com_height, config_.observer.gravity, dt_,
+                                                  "controller.config.zmp_tracking");
+    zmp_tracking_->reset(s.com.head<2>());
+  }
   q_ = sensors.q;
   command_ = sim::JointCommand::zero(sensors.q);
   command_.kp.setConstant(config_.layer.servo_kp);
@@ -250,10 +256,15 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
   if (stabilizer_->update(input_, output_) != StabilizerStatus::Ok) {
     return fail(describe(output_.failure));
   }
-  const Eigen::Vector3d com =
-      com_target_.comTarget(stabilizer_->command(), output_, s.com.head<2>(),
-                            s.com_velocity.head<2>(), s.omega,
-                            ground_ + input_.reference.com_position.z(), dt_);
+  Eigen::Vector3d com = output_.com_position;
+  if (zmp_tracking_) {
+    StabilizerFailure failure = StabilizerFailure::None;
+    if (!zmp_tracking_->comTarget(input_, output_, s.com.head<2>(), s.com_velocity.head<2>(),
+                                  s.omega, ground_ + input_.reference.com_position.z(), dt_, com,
+                                  failure)) {
+      return fail(describe(failure));
+    }
+  }
   if (feet_admittance_) {
     feet_admittance_->update(output_.zmp, s.feet, s.soles, sole_size_, 2, dt_);
   }

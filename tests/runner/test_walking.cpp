@@ -1,6 +1,6 @@
 // The `walking` controller on the shipped biped in ODE, scored from the simulator's ground truth
 // against the footstep plan anchored on the robot's true initial soles (walking_score.hpp):
-// 4 steps of 0.2 m with each pattern generator, every footprint within 1 cm and 2 degrees of the
+// 4 steps of 0.2 m with each pattern generator and each position stabilizer, every footprint within 1 cm and 2 degrees of the
 // plan and the final CoM within 2 cm of the final feet's midpoint (issue 12's flat-ground goals);
 // update() allocates nothing; a NaN sensor value fails safely; a bad plan is an error naming it.
 #include <gtest/gtest.h>
@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -38,10 +39,20 @@ sim::Scenario scenario(std::vector<std::string> overrides) {
   return sim::loadScenario(kScenario, controllerRegistry(), &sim::test::shippedPosture, overrides);
 }
 
-class EveryGenerator : public ::testing::TestWithParam<std::string> {};
+// (generator, stabilizer): the scenario's zmp_admittance gains, or dcm_feedback's defaults.
+using Combination = std::pair<std::string, std::string>;
 
-TEST_P(EveryGenerator, WalksFourStepsOntoThePlan) {
-  sim::Scenario sc = scenario({"controller.config.steps=4", "controller.config.generator=" + GetParam(),
+class EveryCombination : public ::testing::TestWithParam<Combination> {};
+
+std::string stabilizerOverride(const std::string& stabilizer) {
+  return stabilizer == "zmp_admittance" ? std::string("log.rate=100")
+                                        : "controller.config.stabilizer={type: " + stabilizer + "}";
+}
+
+TEST_P(EveryCombination, WalksFourStepsOntoThePlan) {
+  const std::string name = GetParam().first + "-" + GetParam().second;
+  sim::Scenario sc = scenario({"controller.config.steps=4", "controller.config.generator=" + GetParam().first,
+                               stabilizerOverride(GetParam().second),
                                "duration=" + std::to_string(kFourStepDuration), "log.rate=100"});
   sim::Simulation sim(sc.setup, std::move(sc.controller));
   const auto& walker = dynamic_cast<const WalkingController&>(sim.controller());
@@ -52,14 +63,14 @@ TEST_P(EveryGenerator, WalksFourStepsOntoThePlan) {
   EXPECT_FALSE(r.fell);
   ASSERT_EQ(score.footprints().size(), 4u);
   for (const FootprintError& f : score.footprints()) {
-    std::printf("%s step %d (%s): landing error %.2f mm, yaw %.3f deg\n", GetParam().c_str(),
+    std::printf("%s step %d (%s): landing error %.2f mm, yaw %.3f deg\n", name.c_str(),
                 f.step, f.foot == 0 ? "right" : "left", 1e3 * f.position, f.yaw * 180.0 / M_PI);
     EXPECT_LT(f.position, 0.01) << "step " << f.step;
     EXPECT_LT(f.yaw, 2.0 * M_PI / 180.0) << "step " << f.step;
   }
   const Eigen::Vector3d com = sim.groundTruth().com;  // the run's last step
   const double com_error = score.finalComError(com);
-  std::printf("%s: final CoM %.2f mm from the final feet's midpoint\n", GetParam().c_str(),
+  std::printf("%s: final CoM %.2f mm from the final feet's midpoint\n", name.c_str(),
               1e3 * com_error);
   EXPECT_LT(com_error, 0.02);
   // It walked: the CoM travelled about the plan's 0.7 m (4 steps of 0.2 m, feet ending 0.2 m
@@ -67,7 +78,14 @@ TEST_P(EveryGenerator, WalksFourStepsOntoThePlan) {
   EXPECT_GT(com.x(), 0.6);
 }
 
-INSTANTIATE_TEST_SUITE_P(Biped, EveryGenerator, ::testing::Values("preview", "dcm"));
+INSTANTIATE_TEST_SUITE_P(Biped, EveryCombination,
+                         ::testing::Values(Combination{"preview", "zmp_admittance"},
+                                           Combination{"dcm", "zmp_admittance"},
+                                           Combination{"preview", "dcm_feedback"},
+                                           Combination{"dcm", "dcm_feedback"}),
+                         [](const auto& info) {
+                           return info.param.first + "_" + info.param.second;
+                         });
 
 TEST(Walking, WalkSimSummaryScoresTheWalk) {
   // walk-sim's JSON summary carries the same ground-truth score of the walk.
@@ -98,8 +116,11 @@ TEST(Walking, WalkSimSummaryScoresTheWalk) {
   EXPECT_LT(max, 0.19);
 }
 
-TEST(Walking, UpdateAllocatesNothingWhileWalking) {
-  sim::Scenario sc = scenario({"controller.config.steps=4", "duration=4"});
+class EveryStabilizer : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryStabilizer, UpdateAllocatesNothingWhileWalking) {
+  sim::Scenario sc =
+      scenario({"controller.config.steps=4", "duration=4", stabilizerOverride(GetParam())});
   sim::Simulation sim(sc.setup, std::move(sc.controller));
   // Into the first single support (1.6 s initial double support, then the right foot swings).
   while (sim.sensors().time < 2.0) ASSERT_TRUE(sim.step());
@@ -111,6 +132,9 @@ TEST(Walking, UpdateAllocatesNothingWhileWalking) {
   }
   EXPECT_EQ(allocations, 0);
 }
+
+INSTANTIATE_TEST_SUITE_P(Biped, EveryStabilizer,
+                         ::testing::Values("zmp_admittance", "dcm_feedback", "hip_strategy"));
 
 TEST(Walking, NonFiniteSensorValueFailsWithTheLastCommand) {
   sim::Scenario sc = scenario({"controller.config.steps=4", "duration=4"});
@@ -140,6 +164,32 @@ TEST(Walking, BadPlanIsAnErrorNamingIt) {
     FAIL() << "accepted an unknown generator";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("generator"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Walking, ZmpTrackingConfigIsStrict) {
+  try {
+    scenario({"controller.config.zmp_tracking={k_z: 1.0}"});
+    FAIL() << "accepted an unknown key";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("k_z"), std::string::npos) << e.what();
+  }
+  try {
+    scenario({"controller.config.zmp_tracking={type: spring}"});
+    FAIL() << "accepted an unknown type";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("spring"), std::string::npos) << e.what();
+  }
+  // Choi's condition K_X > w > K_P (w = 3.5 1/s here) is checked when the controller is built.
+  try {
+    sim::Scenario sc = scenario({"controller.config.stabilizer={type: dcm_feedback}",
+                                 "controller.config.zmp_tracking={k_x: 2.0}"});
+    sim::Simulation sim(sc.setup, std::move(sc.controller));
+    FAIL() << "accepted k_x < omega";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("controller.config.zmp_tracking"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("k_x"), std::string::npos) << e.what();
   }
 }
 

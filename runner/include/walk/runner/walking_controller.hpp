@@ -4,7 +4,7 @@
 ///
 ///   footstep plan -> PatternGenerator (preview | dcm): CoM, ZMP, DCM, feet, support phases
 ///   sensors -> StateObserver -> stabilizer (zmp_admittance | dcm_feedback | hip_strategy) on
-///   the pattern's reference -> CoM target -> whole-body IK with the pattern's feet (swing
+///   the pattern's reference -> CoM target (ZMP tracking) -> whole-body IK with the pattern's feet (swing
 ///   trajectories; foot admittance on the stance feet) -> joint position servos.
 ///
 /// At reset the plan (controller.config.plan: a plan file, default the built-in 10 steps of
@@ -30,8 +30,12 @@
 ///  - feed-forward torques tau = g_q - sum J_q^T w of the measured (filtered) wrenches of the
 ///    feet in contact at the estimated configuration (contact_torques.hpp), so that the stiff
 ///    servos do not sag under the load (off with feedforward: false).
-/// Everything else (stabilizer, LIPM CoM target for a ZMP command, foot admittance, IK, the
-/// failure rules) is as in `balance` (position_balance_controller.hpp); in addition the walk
+///  - CoM target: the stabilizer's for a CoM-command stabilizer (zmp_admittance); for a
+///    ZMP-command one (dcm_feedback, hip_strategy) Choi's CoM-ZMP admittance about the pattern
+///    towards the stabilizer's desired ZMP (key zmp_tracking, zmp_tracking.hpp).
+/// Everything else (stabilizer, IK, the failure rules) is as in `balance`
+/// (position_balance_controller.hpp), except that the stance feet's admittance is off unless
+/// enabled (WalkingConfig::layer); in addition the walk
 /// fails when the estimated CoM is farther than tracking_limit from the pattern's CoM, relative
 /// to the planned stance feet.
 ///
@@ -62,6 +66,7 @@
 #include "walk/runner/position_stabilizer.hpp"
 #include "walk/runner/state_observer.hpp"
 #include "walk/runner/step_adaptation_layer.hpp"
+#include "walk/runner/zmp_tracking.hpp"
 #include "walk/sim/controller.hpp"
 
 namespace walk::runner {
@@ -99,8 +104,14 @@ struct WalkingConfig {
     return s;
   }();
   StateObserverConfig observer;
-  /// The joint layer's keys (position_layer.hpp): foot_admittance, max_com_offset, servo.
+  /// The joint layer's keys (position_layer.hpp): foot_admittance, max_com_offset, servo. Unlike
+  /// in `balance`, the stance feet's admittance is off unless foot_admittance.enabled is true,
+  /// for every stabilizer: on the shipped biped it turns the stance sole while the other foot
+  /// lands (landings 4 cm and 2 degrees off with dcm_feedback, against 4 mm without).
   PositionLayerConfig layer;
+  /// How a ZMP-command stabilizer's desired ZMP becomes the CoM target (key zmp_tracking,
+  /// zmp_tracking.hpp).
+  ZmpTrackingConfig zmp_tracking;
   /// Gravity feed-forward from the measured foot wrenches (key feedforward, contact_torques.hpp).
   bool feedforward = true;
   /// Largest horizontal distance of the estimated CoM from the pattern's CoM, both relative to
@@ -159,7 +170,7 @@ class WalkingController final : public sim::Controller {
   std::array<bool, 2> sole_contact_{};
   std::array<int, 2> sole_frames_{};
   std::array<ContactWrench, 2> ff_wrenches_{};
-  LipmComTarget com_target_;
+  std::unique_ptr<ZmpTracking> zmp_tracking_;  ///< for a ZMP-command stabilizer
   double dt_ = 1e-3, t0_ = 0.0, ground_ = 0.0;
   StabilizerInput input_;
   StabilizerOutput output_;
