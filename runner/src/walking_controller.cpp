@@ -155,7 +155,10 @@ void WalkingController::reset(const sim::ControllerContext& context,
   swing_fraction_.fill(-1.0);
   hold_height_.fill(0.0);
   holding_.fill(false);
-  extra_depth_.fill(0.0);
+  swinging_.fill(false);
+  liftoff_offset_.fill(0.0);
+  // Each sole starts where it stands: on uneven ground its height differs from their mean.
+  for (std::size_t k = 0; k < 2; ++k) height_offset_[k] = s.soles[k].translation().z() - ground_;
   phase_hint_ = 0;
   t0_ = sensors.time;
   base_target_ = s.base;
@@ -274,23 +277,29 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
     Eigen::Isometry3d target = sole_targets_[k];
     const double height = target.translation().z() - ground_;
     if (swing_fraction_[k] >= 0.0) {
+      if (!swinging_[k]) {  // lift-off: the stance's height correction fades over half a swing
+        swinging_[k] = true;
+        liftoff_offset_[k] = height_offset_[k];
+      }
+      double z = height + liftoff_offset_[k] * std::max(0.0, 1.0 - 2.0 * swing_fraction_[k]);
       // Early contact in the second half of the swing: do not push the foot into the floor.
       if (swing_fraction_[k] > 0.5 && loaded && !holding_[k]) {
         holding_[k] = true;
-        hold_height_[k] = height;
+        hold_height_[k] = z;
       }
-      if (holding_[k]) target.translation().z() = ground_ + std::max(height, hold_height_[k]);
-      extra_depth_[k] = 0.0;
+      if (holding_[k]) z = std::max(z, hold_height_[k]);
+      height_offset_[k] = z - height;  // taken into the stance at touch-down
+      target.translation().z() = ground_ + z;
     } else {
+      swinging_[k] = false;
       holding_[k] = false;
-      // Late contact: planned on the ground but not loaded yet; keep descending.
+      // Late contact: planned on the ground but not loaded yet; keep descending. Once loaded,
+      // the foot stays where it found the ground for the rest of its stance.
       if (!loaded && support_ == static_cast<int>(SupportPhase::Double)) {
-        extra_depth_[k] = std::min(config_.touchdown_depth,
-                                   extra_depth_[k] + dt_ * config_.touchdown_speed);
-      } else if (loaded) {
-        extra_depth_[k] = std::max(0.0, extra_depth_[k] - dt_ * config_.touchdown_speed);
+        height_offset_[k] = std::max(-config_.touchdown_depth,
+                                     height_offset_[k] - dt_ * config_.touchdown_speed);
       }
-      target.translation().z() -= extra_depth_[k];
+      target.translation().z() = ground_ + height + height_offset_[k];
     }
     feet_[k] = feet_admittance_ && s.feet[k].in_contact && swing_fraction_[k] < 0.0
                    ? feet_admittance_->apply(i, target)

@@ -122,6 +122,8 @@ void loadTerrain(const ConfigNode& n, TerrainConfig& t) {
       n.optional("rough_extent", t.rough_extent, NumberCheck::positive());
       n.optional("rough_amplitude", t.rough_amplitude, NumberCheck::nonNegative());
       n.optional("rough_seed", t.rough_seed);
+      n.optional("rough_offset", t.rough_offset,
+                 NumberCheck::between(-kMaxTerrainSize, kMaxTerrainSize));
       break;
     case TerrainType::Platforms:
       if (auto list = n.optionalChild("platforms")) {
@@ -438,6 +440,7 @@ std::string dumpScenario(const Scenario& s) {
   } else if (t.type == TerrainType::Rough) {
     w.write("rough_cell", t.rough_cell).write("rough_extent", t.rough_extent);
     w.write("rough_amplitude", t.rough_amplitude).write("rough_seed", t.rough_seed);
+    w.write("rough_offset", t.rough_offset);
   } else if (t.type == TerrainType::Platforms) {
     w.beginList("platforms");
     for (const PlatformConfig& p : t.platforms) {

@@ -225,7 +225,8 @@ World::World(const WorldConfig& config) : impl_(std::make_unique<Impl>()) {
       for (int j = 0; j < m.rough_cells; ++j) {
         const double top = t.height + t.rough_amplitude * uniform01(rng);
         m.rough_tops[static_cast<std::size_t>(i) * m.rough_cells + j] = top;
-        addBox(x0 + (i + 0.5) * t.rough_cell, x0 + (j + 0.5) * t.rough_cell, t.height - 0.05,
+        addBox(t.rough_offset.x() + x0 + (i + 0.5) * t.rough_cell,
+               t.rough_offset.y() + x0 + (j + 0.5) * t.rough_cell, t.height - 0.05,
                top, t.rough_cell, t.rough_cell);
       }
     }
@@ -328,8 +329,8 @@ double World::terrainHeight(double x, double y) const {
     }
     case TerrainType::Rough: {
       const double x0 = -0.5 * m.rough_cells * t.rough_cell;
-      const int i = static_cast<int>(std::floor((x - x0) / t.rough_cell));
-      const int j = static_cast<int>(std::floor((y - x0) / t.rough_cell));
+      const int i = static_cast<int>(std::floor((x - t.rough_offset.x() - x0) / t.rough_cell));
+      const int j = static_cast<int>(std::floor((y - t.rough_offset.y() - x0) / t.rough_cell));
       if (i < 0 || j < 0 || i >= m.rough_cells || j >= m.rough_cells) return t.height;
       return m.rough_tops[static_cast<std::size_t>(i) * m.rough_cells + j];
     }

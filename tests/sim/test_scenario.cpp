@@ -311,6 +311,8 @@ TEST(Scenario, HugeFiniteValuesAreRejectedBeforeOdeSeesThem) {
             "terrain.stair_rise");  // each step fine, the top at 5e4 m not
   expectKey("", "terrain: {type: rough, rough_amplitude: 1e300}\n", "terrain.rough_amplitude");
   expectKey("", "terrain: {type: rough, rough_cell: 1e-300}\n", "terrain.rough_cell");
+  expectKey("", "terrain: {type: rough, rough_offset: [1e300, 0]}\n", "terrain.rough_offset");
+  expectKey("", "terrain: {type: rough, rough_offset: [0.1]}\n", "terrain.rough_offset");
   const std::string push = "disturbances: [{type: push, link: FR_foot, direction: [1, 0, 0], ";
   expectKey("", push + "point: [1e300, 0, 0], magnitude: 1, start: 0, duration: 0.1}]\n",
             "disturbances[0].point");

@@ -114,6 +114,32 @@ TEST(World, RoughTerrainIsSeeded) {
   EXPECT_GT(differ, 10);
 }
 
+TEST(World, RoughOffsetMovesTheCells) {
+  // The same seed with the grid moved by (0.1, -0.05): every cell top moves with it, and a
+  // sphere dropped inside a moved cell rests on the height terrainHeight() reports there.
+  WorldConfig a, b;
+  for (WorldConfig* w : {&a, &b}) {
+    w->terrain.type = TerrainType::Rough;
+    w->terrain.rough_amplitude = 0.05;
+  }
+  b.terrain.rough_offset = Eigen::Vector2d(0.1, -0.05);
+  World wa(a), wb(b);
+  int differ = 0;
+  for (double x = -1.7; x < 1.7; x += 0.2) {
+    for (double y = -0.5; y < 0.5; y += 0.2) {
+      EXPECT_EQ(wb.terrainHeight(x + 0.1, y - 0.05), wa.terrainHeight(x, y)) << x << " " << y;
+      differ += wb.terrainHeight(x, y) != wa.terrainHeight(x, y);
+    }
+  }
+  EXPECT_GT(differ, 30);
+  const double x = 0.4, y = 0.05;  // the centre of a moved cell (x edges at 0.3, 0.5; y at -0.05, 0.15)
+  const int id = wb.addSphere(1.0, 0.02, Eigen::Vector3d(x, y, wb.terrainHeight(x, y) + 0.03));
+  for (int k = 0; k < 800; ++k) wb.step();
+  const auto state = wb.bodyState(id);
+  EXPECT_NEAR(state.position.z() - wb.terrainHeight(state.position.x(), state.position.y()), 0.02,
+              1e-3);
+}
+
 TEST(World, InvalidConfigNamesTheField) {
   WorldConfig config;
   config.time_step = -1e-3;

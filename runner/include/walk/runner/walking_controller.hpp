@@ -23,8 +23,11 @@
 ///    initial soles;
 ///  - touch-down: a planned swing foot that already carries more than touchdown_force in the
 ///    second half of its swing (early contact) is not lowered further; a foot planned in
-///    contact that carries less (late contact) keeps descending at touchdown_speed, at most
-///    touchdown_depth below the pattern, until it does;
+///    contact that carries less in double support (late contact) keeps descending at
+///    touchdown_speed, at most touchdown_depth below the pattern, until it does. The height
+///    where a foot found the ground is kept through its stance (on uneven ground a sole pushed
+///    back to the plan's height would lift the robot or leave a foot hanging) and fades out
+///    over the first half of its next swing; each sole starts at its own initial height;
 ///  - base target: upright, the mean heading of the two sole targets;
 ///  - joint velocity references: the rate of the IK solution, (q_k - q_k-1) / dt;
 ///  - feed-forward torques tau = g_q - sum J_q^T w of the measured (filtered) wrenches of the
@@ -179,7 +182,10 @@ class WalkingController final : public sim::Controller {
   std::array<double, 2> swing_fraction_{};  ///< progress of each foot's swing (0..1), -1 stance
   std::array<double, 2> hold_height_{};     ///< z (above ground) where an early contact stopped
   std::array<bool, 2> holding_{};
-  std::array<double, 2> extra_depth_{};     ///< late contact: extra descent below the pattern
+  std::array<bool, 2> swinging_{};
+  /// Sole height correction from touch-down (early contact > 0, late contact < 0), kept through
+  /// the stance; its value at lift-off fades out over the first half of the next swing.
+  std::array<double, 2> height_offset_{}, liftoff_offset_{};
   int support_ = 0;
   int phase_hint_ = 0;
   Eigen::Isometry3d base_target_ = Eigen::Isometry3d::Identity();

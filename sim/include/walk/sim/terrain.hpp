@@ -115,6 +115,9 @@ struct TerrainConfig {
   double rough_cell = 0.2;
   /// Rough: side of the square rough patch centred on the origin [m] (> 0).
   double rough_extent = 4.0;
+  /// Rough: the cell grid moved by (x, y) [m] (|.| <= 1e4; the patch moves with it). By
+  /// default the cell edges lie on multiples of rough_cell when the cell count is even.
+  Eigen::Vector2d rough_offset = Eigen::Vector2d::Zero();
   /// Rough: cell tops are uniform in [height, height + rough_amplitude] [m] (>= 0).
   double rough_amplitude = 0.02;
   /// Rough: seed of the cell heights (std::mt19937_64).
