@@ -17,7 +17,9 @@
 ///
 ///   (K_P / w^2) edd + (1 + K_P (1 + k / w) / w) ed + (K_X + K_P k / w) e = 0,
 ///
-/// stable for K_P > 0, K_X > 0, k >= 0: the DCM gain k stiffens Choi's loop by K_P k / w.
+/// stable for K_P > 0, K_X > 0, k >= 0: the DCM gain k adds K_P k / w to the stiffness of
+/// Choi's loop and K_P k / w^2 to its damping (for the shipped biped's gains the decay is fastest
+/// near k = 7.5, where the poles turn real; beyond it the slow pole returns towards zero).
 ///
 /// `lipm`: the LIPM driven by the desired CMP from the estimated CoM (LipmComTarget,
 /// position_stabilizer.hpp), bounded by the joint layer's max_com_offset. It does not walk the
