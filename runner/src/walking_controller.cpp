@@ -38,6 +38,7 @@ void load(const ConfigNode& node, WalkingConfig& config) {
     t->optional("force", config.touchdown_force, NumberCheck::between(1e-3, 1e5));
     t->optional("speed", config.touchdown_speed, NumberCheck::between(1e-4, 10.0));
     t->optional("depth", config.touchdown_depth, NumberCheck::between(0.0, 0.2));
+    t->optional("delay", config.touchdown_delay, NumberCheck::between(0.0, 1.0));
   }
   node.optional("step_adaptation", config.step_adaptation);
 }
@@ -203,6 +204,7 @@ void WalkingController::sampleReference(double t) {
   phase_hint_ = schedule_->phaseAt(tc, phase_hint_);
   const SchedulePhase& phase = schedule_->phases()[static_cast<std::size_t>(phase_hint_)];
   support_ = static_cast<int>(phase.support);
+  phase_start_ = phase.start;
   for (int i = 0; i < 2; ++i) {
     swing_fraction_[static_cast<std::size_t>(i)] =
         phase.swing == i ? std::clamp((tc - phase.start) / phase.duration, 0.0, 1.0) : -1.0;
@@ -295,7 +297,8 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
       holding_[k] = false;
       // Late contact: planned on the ground but not loaded yet; keep descending. Once loaded,
       // the foot stays where it found the ground for the rest of its stance.
-      if (!loaded && support_ == static_cast<int>(SupportPhase::Double)) {
+      if (!loaded && support_ == static_cast<int>(SupportPhase::Double) &&
+          std::min(t, schedule_->duration()) - phase_start_ > config_.touchdown_delay) {
         height_offset_[k] = std::max(-config_.touchdown_depth,
                                      height_offset_[k] - dt_ * config_.touchdown_speed);
       }

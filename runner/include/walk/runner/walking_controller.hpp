@@ -24,7 +24,8 @@
 ///  - touch-down: a planned swing foot that already carries more than touchdown_force in the
 ///    second half of its swing (early contact) is not lowered further; a foot planned in
 ///    contact that carries less in double support (late contact) keeps descending at
-///    touchdown_speed, at most touchdown_depth below the pattern, until it does. The height
+///    touchdown_speed, from touchdown_delay after the planned touch-down and at most
+///    touchdown_depth below the pattern, until it does. The height
 ///    where a foot found the ground is kept through its stance (on uneven ground a sole pushed
 ///    back to the plan's height would lift the robot or leave a foot hanging) and fades out
 ///    over the first half of its next swing; each sole starts at its own initial height;
@@ -122,10 +123,13 @@ struct WalkingConfig {
   /// > 0): beyond it the robot has lost its pattern and the controller stops with Failed (a walk
   /// that merely does not fall is not a walk of the plan).
   double tracking_limit = 0.05;
-  /// Touch-down detection (key touchdown: {force, speed, depth}).
+  /// Touch-down detection (key touchdown: {force, speed, depth, delay}).
   double touchdown_force = 40.0;  ///< [N] (> 0)
   double touchdown_speed = 0.1;   ///< [m/s] (> 0)
   double touchdown_depth = 0.03;  ///< [m] (>= 0)
+  /// [s] (>= 0): a late contact starts descending only this long after the planned touch-down
+  /// (a foot that lands on time but lags its target by a millimetre is not pressed down).
+  double touchdown_delay = 0.03;
   /// Online step adaptation for push recovery (key step_adaptation, default off).
   StepAdaptationConfig step_adaptation;
 };
@@ -187,6 +191,7 @@ class WalkingController final : public sim::Controller {
   /// the stance; its value at lift-off fades out over the first half of the next swing.
   std::array<double, 2> height_offset_{}, liftoff_offset_{};
   int support_ = 0;
+  double phase_start_ = 0.0;  ///< start of the current schedule phase (pattern time) [s]
   int phase_hint_ = 0;
   Eigen::Isometry3d base_target_ = Eigen::Isometry3d::Identity();
   Eigen::VectorXd q_;
