@@ -100,6 +100,7 @@ void loadTerrain(const ConfigNode& n, TerrainConfig& t) {
                                  {"slope", TerrainType::Slope},
                                  {"stairs", TerrainType::Stairs},
                                  {"rough", TerrainType::Rough},
+                                 {"ramp", TerrainType::Ramp},
                                  {"platforms", TerrainType::Platforms},
                                  {"tilting", TerrainType::Tilting}});
   n.optional("height", t.height);
@@ -124,6 +125,13 @@ void loadTerrain(const ConfigNode& n, TerrainConfig& t) {
       n.optional("rough_seed", t.rough_seed);
       n.optional("rough_offset", t.rough_offset,
                  NumberCheck::between(-kMaxTerrainSize, kMaxTerrainSize));
+      break;
+    case TerrainType::Ramp:
+      n.optional("ramp_start", t.ramp_start);
+      n.optional("ramp_length", t.ramp_length, NumberCheck::positive());
+      n.optional("ramp_angle", t.ramp_angle, NumberCheck::between(-kMaxRampAngle, kMaxRampAngle));
+      n.optional("ramp_width", t.ramp_width, NumberCheck::positive());
+      n.optional("ramp_landing", t.ramp_landing, NumberCheck::positive());
       break;
     case TerrainType::Platforms:
       if (auto list = n.optionalChild("platforms")) {
@@ -441,6 +449,10 @@ std::string dumpScenario(const Scenario& s) {
     w.write("rough_cell", t.rough_cell).write("rough_extent", t.rough_extent);
     w.write("rough_amplitude", t.rough_amplitude).write("rough_seed", t.rough_seed);
     w.write("rough_offset", t.rough_offset);
+  } else if (t.type == TerrainType::Ramp) {
+    w.write("ramp_start", t.ramp_start).write("ramp_length", t.ramp_length);
+    w.write("ramp_angle", t.ramp_angle).write("ramp_width", t.ramp_width);
+    w.write("ramp_landing", t.ramp_landing);
   } else if (t.type == TerrainType::Platforms) {
     w.beginList("platforms");
     for (const PlatformConfig& p : t.platforms) {

@@ -13,6 +13,7 @@ std::string terrainTypeName(TerrainType type) {
     case TerrainType::Slope: return "slope";
     case TerrainType::Stairs: return "stairs";
     case TerrainType::Rough: return "rough";
+    case TerrainType::Ramp: return "ramp";
     case TerrainType::Platforms: return "platforms";
     case TerrainType::Tilting: return "tilting";
   }
@@ -21,11 +22,12 @@ std::string terrainTypeName(TerrainType type) {
 
 TerrainType terrainTypeFromName(const std::string& name) {
   for (TerrainType t : {TerrainType::Plane, TerrainType::Slope, TerrainType::Stairs,
-                        TerrainType::Rough, TerrainType::Platforms, TerrainType::Tilting}) {
+                        TerrainType::Rough, TerrainType::Ramp, TerrainType::Platforms,
+                        TerrainType::Tilting}) {
     if (terrainTypeName(t) == name) return t;
   }
   throw Error(
-      "terrain.type: expected one of plane, slope, stairs, rough, platforms, tilting; got '" +
+      "terrain.type: expected one of plane, slope, stairs, rough, ramp, platforms, tilting; got '" +
       name + "'");
 }
 
@@ -43,6 +45,10 @@ double platformOffset(const PlatformConfig& p, double t) {
 double tiltAngleAt(double tilt_angle, double tilt_start, double tilt_duration, double t) {
   const double u = std::clamp((t - tilt_start) / tilt_duration, 0.0, 1.0);
   return tilt_angle * u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+}
+
+double rampTopHeight(const TerrainConfig& c) {
+  return c.height + c.ramp_length * std::tan(c.ramp_angle);
 }
 
 namespace {
@@ -90,6 +96,23 @@ void validate(const TerrainConfig& c) {
               "a number in [0, 1e4] m", c.rough_amplitude);
       require(c.rough_extent / c.rough_cell <= 400, "rough_extent / rough_cell",
               "at most 400 cells per side", c.rough_extent / c.rough_cell);
+      break;
+    case TerrainType::Ramp:
+      require(coordinate(c.ramp_start), "ramp_start", "a number within +-1e4 m", c.ramp_start);
+      require(length(c.ramp_length), "ramp_length", "a number in (0, 1e4] m", c.ramp_length);
+      require(std::abs(c.ramp_angle) <= kMaxRampAngle, "ramp_angle", "|angle| <= 0.5 rad",
+              c.ramp_angle);
+      require(length(c.ramp_width), "ramp_width", "a number in (0, 1e4] m", c.ramp_width);
+      require(length(c.ramp_landing), "ramp_landing", "a number in (0, 1e4] m", c.ramp_landing);
+      require(coordinate(rampTopHeight(c)), "ramp_length",
+              "a top height (height + ramp_length tan(ramp_angle)) within +-1e4 m",
+              rampTopHeight(c));
+      require(coordinate(c.ramp_start + c.ramp_length + c.ramp_landing), "ramp_length",
+              "a ramp end (ramp_start + ramp_length + ramp_landing) within +-1e4 m",
+              c.ramp_start + c.ramp_length + c.ramp_landing);
+      require(coordinate(c.ramp_start - c.ramp_landing), "ramp_landing",
+              "a ramp beginning (ramp_start - ramp_landing) within +-1e4 m",
+              c.ramp_start - c.ramp_landing);
       break;
     case TerrainType::Platforms: {
       const int n = static_cast<int>(c.platforms.size());

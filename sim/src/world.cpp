@@ -204,6 +204,9 @@ World::World(const WorldConfig& config) : impl_(std::make_unique<Impl>()) {
     for (const PlatformConfig& p : t.platforms) depth = std::max(depth, p.size.z());
     m.floor_height = t.height - depth;
     addStatic(dCreatePlane(m.terrain_space, 0, 0, 1, m.floor_height));
+  } else if (t.type == TerrainType::Ramp) {
+    // The floor at the lower of the two flat heights (terrain.hpp).
+    addStatic(dCreatePlane(m.terrain_space, 0, 0, 1, std::min(t.height, rampTopHeight(t))));
   } else if (t.type != TerrainType::Tilting) {
     addStatic(dCreatePlane(m.terrain_space, 0, 0, 1, t.height));
   }
@@ -215,6 +218,31 @@ World::World(const WorldConfig& config) : impl_(std::make_unique<Impl>()) {
       addBox(x0 + 0.5 * len, 0.0, t.height - 0.05, t.height + (i + 1) * t.stair_rise, len,
              t.stair_width);
     }
+  }
+  if (t.type == TerrainType::Ramp && t.ramp_angle != 0.0) {
+    const double a = t.ramp_angle, x0 = t.ramp_start, x1 = t.ramp_start + t.ramp_length;
+    const double z0 = t.height, z1 = rampTopHeight(t), floor = std::min(z0, z1);
+    // The raised flat part, from the floor (less 5 cm) up to the higher flat height; its face
+    // toward the incline lies at the incline's high end, where the incline's top face ends.
+    if (a > 0) {
+      addBox(x1 + 0.5 * t.ramp_landing, 0.0, floor - 0.05, z1, t.ramp_landing, t.ramp_width);
+    } else {
+      addBox(x0 - 0.5 * t.ramp_landing, 0.0, floor - 0.05, z0, t.ramp_landing, t.ramp_width);
+    }
+    // The incline: a box of the slope's length turned about y by -a (so +x rises by a), its
+    // top face from (x0, z0) to (x1, z1). Its end faces run down the top face's normal
+    // n = (-sin a, 0, cos a): at the low end under the floor plane, at the high end under the
+    // raised flat part, so no edge stands above the surface.
+    const double run = t.ramp_length / std::cos(a);
+    dGeomID g = dCreateBox(m.terrain_space, run, t.ramp_width, kRampThickness);
+    const Eigen::Vector3d n(-std::sin(a), 0.0, std::cos(a));
+    const Eigen::Vector3d c =
+        Eigen::Vector3d(0.5 * (x0 + x1), 0.0, 0.5 * (z0 + z1)) - 0.5 * kRampThickness * n;
+    dGeomSetPosition(g, c.x(), c.y(), c.z());
+    dMatrix3 R;
+    dRFromAxisAndAngle(R, 0, 1, 0, -a);
+    dGeomSetRotation(g, R);
+    addStatic(g);
   }
   if (t.type == TerrainType::Rough) {
     m.rough_cells = static_cast<int>(std::ceil(t.rough_extent / t.rough_cell - 1e-9));
@@ -326,6 +354,20 @@ double World::terrainHeight(double x, double y) const {
       const int i = std::min(static_cast<int>(std::floor((x - t.stair_start) / t.stair_run)),
                              t.stair_count - 1);
       return t.height + (i + 1) * t.stair_rise;
+    }
+    case TerrainType::Ramp: {
+      const double x0 = t.ramp_start, x1 = t.ramp_start + t.ramp_length;
+      const double z1 = rampTopHeight(t), floor = std::min(t.height, z1);
+      if (t.ramp_angle == 0.0 || std::abs(y) > 0.5 * t.ramp_width) return floor;
+      if (t.ramp_angle > 0) {  // flat start on the floor, incline, top landing, floor again
+        if (x < x0) return t.height;
+        if (x <= x1) return t.height + (x - x0) * std::tan(t.ramp_angle);
+        return x <= x1 + t.ramp_landing ? z1 : floor;
+      }
+      // Floor, start platform, incline, floor at the bottom.
+      if (x < x0) return x >= x0 - t.ramp_landing ? t.height : floor;
+      if (x <= x1) return t.height + (x - x0) * std::tan(t.ramp_angle);
+      return z1;
     }
     case TerrainType::Rough: {
       const double x0 = -0.5 * m.rough_cells * t.rough_cell;

@@ -217,6 +217,14 @@ robot: {urdf: models/robots/quadruped.urdf, joints: {FR_kneee: 0.3}}
 controller: {type: passive}
 )");
   EXPECT_TRUE(contains(e, "robot.joints.FR_kneee")) << e;
+  // Terrain keys are those of the chosen type: a typo inside a ramp, a stair key on a ramp
+  // and a ramp key on a plane are unknown keys.
+  e = loadError(std::string(kGood) + "terrain: {type: ramp, ramp_anlge: 0.1}\n");
+  EXPECT_TRUE(contains(e, "terrain.ramp_anlge")) << e;
+  e = loadError(std::string(kGood) + "terrain: {type: ramp, stair_rise: 0.1}\n");
+  EXPECT_TRUE(contains(e, "terrain.stair_rise")) << e;
+  e = loadError(std::string(kGood) + "terrain: {type: plane, ramp_angle: 0.1}\n");
+  EXPECT_TRUE(contains(e, "terrain.ramp_angle")) << e;
   e = loadError(std::string(kGood) + "log: {rate: 300}\n");
   EXPECT_TRUE(contains(e, "log.rate")) << e;
   e = loadError(std::string(kGood) + "log: {digits: 18}\n");
@@ -309,6 +317,20 @@ TEST(Scenario, HugeFiniteValuesAreRejectedBeforeOdeSeesThem) {
   expectKey("", "terrain: {type: stairs, stair_start: -1e300}\n", "terrain.stair_start");
   expectKey("", "terrain: {type: stairs, stair_rise: 50, stair_count: 1000}\n",
             "terrain.stair_rise");  // each step fine, the top at 5e4 m not
+  expectKey("", "terrain: {type: ramp, ramp_angle: 0.6}\n", "terrain.ramp_angle");
+  expectKey("", "terrain: {type: ramp, ramp_angle: -0.6}\n", "terrain.ramp_angle");
+  expectKey("", "terrain: {type: ramp, ramp_length: 0}\n", "terrain.ramp_length");
+  expectKey("", "terrain: {type: ramp, ramp_length: 1e300}\n", "terrain.ramp_length");
+  expectKey("", "terrain: {type: ramp, ramp_width: -1}\n", "terrain.ramp_width");
+  expectKey("", "terrain: {type: ramp, ramp_width: 1e300}\n", "terrain.ramp_width");
+  expectKey("", "terrain: {type: ramp, ramp_landing: 0}\n", "terrain.ramp_landing");
+  expectKey("", "terrain: {type: ramp, ramp_landing: 1e300}\n", "terrain.ramp_landing");
+  expectKey("", "terrain: {type: ramp, ramp_start: -1e300}\n", "terrain.ramp_start");
+  expectKey("", "terrain: {type: ramp, ramp_start: .nan}\n", "terrain.ramp_start");
+  expectKey("", "terrain: {type: ramp, height: 9000, ramp_length: 5000, ramp_angle: 0.5}\n",
+            "terrain.ramp_length");  // each value fine, the top at 1.17e4 m not
+  expectKey("", "terrain: {type: ramp, ramp_start: -9999, ramp_landing: 3}\n",
+            "terrain.ramp_landing");  // the start platform would begin at -10002 m
   expectKey("", "terrain: {type: rough, rough_amplitude: 1e300}\n", "terrain.rough_amplitude");
   expectKey("", "terrain: {type: rough, rough_cell: 1e-300}\n", "terrain.rough_cell");
   expectKey("", "terrain: {type: rough, rough_offset: [1e300, 0]}\n", "terrain.rough_offset");
@@ -325,6 +347,36 @@ TEST(Scenario, HugeFiniteValuesAreRejectedBeforeOdeSeesThem) {
   walk::sim::Simulation sim(s.setup, std::move(s.controller));
   const auto result = sim.run(nullptr);
   EXPECT_NE(result.status, walk::sim::RunStatus::Completed) << result.message;
+}
+
+TEST(Scenario, RampTerrainLoadsAndDumps) {
+  // Defaults, the keys read for type ramp, and the dump reloading to the same terrain.
+  auto d = walk::sim::parseScenario(std::string(kGood) + "terrain: {type: ramp}\n", "ramp.yaml",
+                                    WALK_SOURCE_DIR, ControllerRegistry::withBuiltins(),
+                                    &shippedPosture);
+  const walk::sim::TerrainConfig& dt = d.setup.world.terrain;
+  EXPECT_EQ(dt.type, walk::sim::TerrainType::Ramp);
+  EXPECT_EQ(dt.ramp_start, 0.375);
+  EXPECT_EQ(dt.ramp_length, 2.0);
+  EXPECT_EQ(dt.ramp_angle, 0.0873);
+  EXPECT_EQ(dt.ramp_width, 2.0);
+  EXPECT_EQ(dt.ramp_landing, 3.0);
+  auto s = walk::sim::parseScenario(
+      std::string(kGood) + "terrain: {type: ramp, height: 0.01, ramp_start: 0.5, ramp_length: "
+                           "1.5, ramp_angle: -0.1, ramp_width: 1.2, ramp_landing: 2.5}\n",
+      "ramp.yaml", WALK_SOURCE_DIR, ControllerRegistry::withBuiltins(), &shippedPosture);
+  const fs::path dumped = scratch("dump") / "ramp.yaml";
+  std::ofstream(dumped) << walk::sim::dumpScenario(s);
+  auto again = walk::sim::loadScenario(dumped.string(), ControllerRegistry::withBuiltins());
+  for (const walk::sim::TerrainConfig* t : {&s.setup.world.terrain, &again.setup.world.terrain}) {
+    EXPECT_EQ(t->type, walk::sim::TerrainType::Ramp);
+    EXPECT_EQ(t->height, 0.01);
+    EXPECT_EQ(t->ramp_start, 0.5);
+    EXPECT_EQ(t->ramp_length, 1.5);
+    EXPECT_EQ(t->ramp_angle, -0.1);
+    EXPECT_EQ(t->ramp_width, 1.2);
+    EXPECT_EQ(t->ramp_landing, 2.5);
+  }
 }
 
 TEST(Scenario, PushLongerThanTheRunActsToTheEnd) {

@@ -1,6 +1,7 @@
 // World: contact forces at rest, terrain surfaces, several worlds in one process and threads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <thread>
 #include <vector>
@@ -101,6 +102,92 @@ TEST(World, TerrainSurfacesCarryBodiesAtTheirHeight) {
   EXPECT_DOUBLE_EQ(w.terrainHeight(1.2, 0.0), 0.3);
 }
 
+TEST(World, RampCarriesBodiesOnItsFlatPartsAndIncline) {
+  // An up-ramp and a down-ramp of 5 degrees over 2 m from x = 0.375, at a base height of
+  // 0.05 m: spheres dropped on the flat start, mid-incline and the far flat part rest one
+  // radius above terrainHeight() (on the incline r / cos(angle) above the point below).
+  for (double angle : {0.0873, -0.0873}) {
+    WorldConfig config;
+    config.terrain.type = TerrainType::Ramp;
+    config.terrain.height = 0.05;
+    config.terrain.ramp_angle = angle;
+    config.contact.friction = 2.0;
+    World world(config);
+    const double r = 0.02;
+    struct Drop {
+      double x;
+      double lift;
+      int id;
+    };
+    std::vector<Drop> drops = {{0.0, r, 0}, {1.375, r / std::cos(angle), 0}, {3.5, r, 0}};
+    for (Drop& d : drops) {
+      d.id = world.addSphere(1.0, r, Eigen::Vector3d(d.x, 0.3, world.terrainHeight(d.x, 0.3) +
+                                                                     r / std::cos(angle) + 0.01));
+    }
+    for (int k = 0; k < 800; ++k) world.step();
+    for (const Drop& d : drops) {
+      const auto s = world.bodyState(d.id);
+      EXPECT_NEAR(s.position.z() - world.terrainHeight(s.position.x(), s.position.y()), d.lift,
+                  1e-3)
+          << "angle " << angle << ", dropped at x = " << d.x << ", rests at x = "
+          << s.position.x();
+      EXPECT_LT(s.linear_velocity.z(), 0.05) << angle << " " << d.x;
+    }
+  }
+  // The closed-form piecewise height: flat, incline, flat; the floor beyond the raised flat
+  // part and outside the width (|y| > 1).
+  for (double angle : {0.0873, -0.0873}) {
+    WorldConfig config;
+    config.terrain.type = TerrainType::Ramp;
+    config.terrain.height = 0.05;
+    config.terrain.ramp_angle = angle;
+    World w(config);
+    const double top = 0.05 + 2.0 * std::tan(angle), floor = std::min(0.05, top);
+    EXPECT_DOUBLE_EQ(w.terrainHeight(0.0, 0.0), 0.05);
+    EXPECT_DOUBLE_EQ(w.terrainHeight(0.3, -0.9), 0.05);
+    EXPECT_NEAR(w.terrainHeight(0.375, 0.0), 0.05, 1e-15);
+    EXPECT_NEAR(w.terrainHeight(0.875, 0.5), 0.05 + 0.5 * std::tan(angle), 1e-15);
+    EXPECT_NEAR(w.terrainHeight(1.375, 0.0), 0.05 + std::tan(angle), 1e-15);
+    EXPECT_NEAR(w.terrainHeight(2.375, 0.0), top, 1e-15);
+    EXPECT_DOUBLE_EQ(w.terrainHeight(3.0, 0.0), top);
+    EXPECT_DOUBLE_EQ(w.terrainHeight(1.375, 1.1), floor);
+    EXPECT_DOUBLE_EQ(w.terrainHeight(3.0, -1.1), floor);
+    if (angle > 0) {
+      EXPECT_DOUBLE_EQ(w.terrainHeight(5.3, 0.0), top);      // the top landing, to 5.375
+      EXPECT_DOUBLE_EQ(w.terrainHeight(5.5, 0.0), 0.05);     // beyond it, the floor
+      EXPECT_DOUBLE_EQ(w.terrainHeight(-3.0, 0.0), 0.05);
+    } else {
+      EXPECT_DOUBLE_EQ(w.terrainHeight(-2.5, 0.0), 0.05);    // the start platform, from -2.625
+      EXPECT_DOUBLE_EQ(w.terrainHeight(-2.7, 0.0), floor);   // before it, the floor
+      EXPECT_DOUBLE_EQ(w.terrainHeight(9.0, 0.0), top);
+    }
+  }
+  // No box edge stands above the surface and no gap opens in it: a sphere rolled slowly over
+  // the crest (the raised flat part's edge), down the whole incline and over its foot onto the
+  // lower flat ground stays between r and r / cos(angle) above terrainHeight().
+  for (double angle : {0.0873, -0.0873}) {
+    WorldConfig config;
+    config.terrain.type = TerrainType::Ramp;
+    config.terrain.ramp_angle = angle;
+    World w(config);
+    const double r = 0.02, x0 = angle > 0 ? 2.45 : 0.3, dir = angle > 0 ? -1.0 : 1.0;
+    const int id = w.addSphere(1.0, r, Eigen::Vector3d(x0, 0.0, w.terrainHeight(x0, 0.0) + r));
+    w.setBodyVelocity(id, Eigen::Vector3d(0.1 * dir, 0, 0), Eigen::Vector3d(0, 0.1 / r * dir, 0));
+    double lowest = 1.0, highest = -1.0;
+    for (int k = 0; k < 3500; ++k) {
+      w.step();
+      const auto s = w.bodyState(id);
+      const double lift = s.position.z() - w.terrainHeight(s.position.x(), s.position.y());
+      lowest = std::min(lowest, lift);
+      highest = std::max(highest, lift);
+    }
+    const double end = w.bodyState(id).position.x();
+    EXPECT_TRUE(angle > 0 ? end < 0.2 : end > 2.6) << angle << ": rolled to x = " << end;
+    EXPECT_GT(lowest, r - 1e-3) << angle;
+    EXPECT_LT(highest, r / std::cos(angle) + 1e-3) << angle;
+  }
+}
+
 TEST(World, RoughTerrainIsSeeded) {
   WorldConfig a, b, c;
   for (WorldConfig* w : {&a, &b, &c}) w->terrain.type = TerrainType::Rough;
@@ -153,6 +240,15 @@ TEST(World, InvalidConfigNamesTheField) {
   config.terrain.type = TerrainType::Stairs;
   config.terrain.stair_count = 0;
   EXPECT_THROW(World{config}, walk::Error);
+  config = WorldConfig{};
+  config.terrain.type = TerrainType::Ramp;
+  config.terrain.ramp_angle = 0.6;
+  try {
+    World world(config);
+    FAIL() << "no error";
+  } catch (const walk::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("terrain.ramp_angle"), std::string::npos) << e.what();
+  }
 }
 
 // Final state of a dropped box, sliding with an initial velocity (exercises friction).

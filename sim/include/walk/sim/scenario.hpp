@@ -25,6 +25,11 @@
 ///           sor: 1.3, warm_start: 0, joint_erp: 0.2, joint_cfm: 1e-10,
 ///           contact: {stiffness: 5e5, damping: 2e3, friction: 0.8, max_contacts: 4}}
 ///   terrain: {type: plane, height: 0}  # + slope_angle, slope_direction | stair_* | rough_*
+///     # type: ramp (flat at `height` before ramp_start, an incline along +x, flat beyond;
+///     #   terrain.hpp): ramp_start: 0.375 [m], ramp_length: 2.0 [m, > 0, horizontal],
+///     #   ramp_angle: 0.0873 [rad, |.| <= 0.5; > 0 rises, < 0 descends], ramp_width: 2.0
+///     #   [m, > 0, centred on y = 0], ramp_landing: 3.0 [m, > 0, the raised flat part: the top
+///     #   landing of an up-ramp, the start platform of a down-ramp]
 ///     # type: platforms (kinematic boxes moving as z = amplitude sin(2 pi frequency t + phase),
 ///     #   tops at `height` for phase 0 or pi, floor at height - max lz; default: one 0.3 x 0.15
 ///     #   x 0.1 m platform under each sole of the nominal biped, at y = -0.1 and +0.1, still):

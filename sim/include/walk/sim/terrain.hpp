@@ -1,13 +1,25 @@
 #pragma once
 /// \file
-/// Ground geometry of a simulated world: flat plane, slope, stairs, seeded rough ground, and
-/// the moving grounds: vertically oscillating platforms and a tilting plane.
+/// Ground geometry of a simulated world: flat plane, slope, stairs, ramp, seeded rough ground,
+/// and the moving grounds: vertically oscillating platforms and a tilting plane.
 ///
-/// World frame z up. Plane, slope, stairs and rough ground are static (no ODE body). Platforms
-/// and the tilting plane are ODE kinematic bodies (dBodySetKinematic: infinite mass, moved by
-/// the World along a prescribed law, not by forces). Their collision geometry belongs to the
+/// World frame z up. Plane, slope, stairs, ramp and rough ground are static (no ODE body).
+/// Platforms and the tilting plane are ODE kinematic bodies (dBodySetKinematic: infinite mass,
+/// moved by the World along a prescribed law, not by forces). Their collision geometry belongs to the
 /// World that builds it. World::terrainHeight() gives the analytic ground height under a point
 /// at the world's current time, the same surface the collision geometry represents.
+///
+/// Ramp (TerrainType::Ramp): with x_s = ramp_start, x_e = x_s + ramp_length and the top
+/// height h_1 = height + ramp_length tan(ramp_angle), the surface over |y| <= ramp_width / 2 is
+///     z = height                                 for x < x_s,
+///     z = height + (x - x_s) tan(ramp_angle)     for x_s <= x <= x_e,
+///     z = h_1                                    for x > x_e,
+/// the raised flat part ending ramp_landing from the incline (an up-ramp's top landing, x <=
+/// x_e + ramp_landing; a down-ramp's start platform, x >= x_s - ramp_landing). Everywhere else
+/// (beyond the width, beyond the raised flat part) the floor is the plane z = min(height, h_1).
+/// Geometry: that floor plane, a box for the raised flat part and the incline as a box of
+/// thickness kRampThickness turned about y, its top face running exactly from (x_s, height) to
+/// (x_e, h_1). A robot placed at x < ramp_start stands on flat ground at `height`.
 ///
 /// Platforms (TerrainType::Platforms): box i, centred at (x_i, y_i) with edges (lx, ly, lz),
 /// has its top face at
@@ -43,6 +55,7 @@ enum class TerrainType {
   Slope,   ///< inclined plane through (0, 0, height), rising along `slope_direction`
   Stairs,  ///< plane z = height plus `stair_count` steps climbing along +x from `stair_start`
   Rough,   ///< plane z = height plus a grid of boxes with seeded random top heights
+  Ramp,    ///< flat at height, an incline of `ramp_angle` along +x from `ramp_start`, flat on top
   Platforms,  ///< boxes moving vertically as z = a sin(2 pi f t + phi), over a lower floor
   Tilting,    ///< plane z = height tilting about a horizontal axis through the origin
 };
@@ -80,6 +93,10 @@ double tiltAngleAt(double tilt_angle, double tilt_start, double tilt_duration, d
 
 /// Most stairs a terrain may have (each is one ODE box).
 inline constexpr int kMaxStairCount = 1000;
+/// Largest |ramp_angle| [rad].
+inline constexpr double kMaxRampAngle = 0.5;
+/// Thickness of the ramp's incline box, normal to its top face [m].
+inline constexpr double kRampThickness = 0.1;
 /// Largest terrain coordinate or dimension [m] (heights, stair sizes, rough extent): a box of
 /// 1e300 m makes ODE's collision arithmetic overflow.
 inline constexpr double kMaxTerrainSize = 1e4;
@@ -111,6 +128,21 @@ struct TerrainConfig {
   /// Stairs: width along y, centred on y = 0 [m] (> 0).
   double stair_width = 2.0;
 
+  /// Ramp: x coordinate where the incline starts [m]; flat ground at `height` before it.
+  double ramp_start = 0.375;
+  /// Ramp: horizontal length of the incline along x [m] (> 0).
+  double ramp_length = 2.0;
+  /// Ramp: inclination from horizontal, |angle| <= kMaxRampAngle [rad]; positive rises along
+  /// +x (up-ramp), negative descends (down-ramp). The default is 5 degrees.
+  double ramp_angle = 0.0873;
+  /// Ramp: width along y of the incline and the raised flat part, centred on y = 0 [m] (> 0).
+  double ramp_width = 2.0;
+  /// Ramp: length along x of the raised flat part [m] (> 0): an up-ramp's top landing beyond
+  /// the incline, a down-ramp's start platform before ramp_start. The incline box's high end
+  /// reaches kRampThickness |sin(ramp_angle)| (< 5 cm) under it; a shorter one leaves that end
+  /// standing above the floor past the raised flat part.
+  double ramp_landing = 3.0;
+
   /// Rough: side of each square cell [m] (> 0).
   double rough_cell = 0.2;
   /// Rough: side of the square rough patch centred on the origin [m] (> 0).
@@ -138,10 +170,13 @@ struct TerrainConfig {
 };
 
 /// Name of a terrain type as written in scenario files ("plane", "slope", "stairs", "rough",
-/// "platforms", "tilting").
+/// "ramp", "platforms", "tilting").
 std::string terrainTypeName(TerrainType type);
 /// Inverse of terrainTypeName(); throws walk::Error naming the valid names.
 TerrainType terrainTypeFromName(const std::string& name);
+
+/// Top height of the ramp, height + ramp_length tan(ramp_angle) [m].
+double rampTopHeight(const TerrainConfig& config);
 
 /// Throws walk::Error naming the field when a parameter of the chosen type is out of range.
 void validate(const TerrainConfig& config);
