@@ -168,6 +168,10 @@ std::optional<PlanIssue> findIssue(const FootstepPlan& p) {
       return PlanIssue{key + ".z", "expected a height within +-" + num(L::kMaxCoordinate) +
                                        " m, got " + num(s.z)};
     }
+    if (!(std::abs(s.pitch) <= L::kMaxPitch)) {
+      return PlanIssue{key + ".pitch", "expected a sole pitch within +-" + num(L::kMaxPitch) +
+                                           " rad, got " + num(s.pitch)};
+    }
     if (i > 0 && s.foot == p.steps[i - 1].foot) {
       return PlanIssue{key + ".foot",
                        std::string("expected '") +
@@ -336,6 +340,7 @@ void load(const ConfigNode& n, FootstepPlan& p) {
     s.required("position", step.position);
     s.required("yaw", step.yaw);
     s.optional("z", step.z);
+    s.optional("pitch", step.pitch);
     p.steps.push_back(step);
   }
 
@@ -372,6 +377,7 @@ void save(ConfigWriter& w, const FootstepPlan& p) {
     w.beginMap().write("foot", footName(s.foot)).write("position", s.position);
     w.write("yaw", s.yaw);
     if (s.z != 0.0) w.write("z", s.z);
+    if (s.pitch != 0.0) w.write("pitch", s.pitch);
     w.end();
   }
   w.end();

@@ -52,7 +52,7 @@ StepSchedule::StepSchedule(const FootstepPlan& plan) {
     // Unwrapped landing yaw: the plan's yaw plus the multiple of 2 pi nearest the foot's yaw
     // before the step, so the foot turns by the shorter angle and its yaw stays continuous.
     const double turn = std::remainder(s.yaw - feet[swing].yaw, 2.0 * M_PI);
-    single->landing = FootPose{s.position, feet[swing].yaw + turn, s.z};
+    single->landing = FootPose{s.position, feet[swing].yaw + turn, s.z, s.pitch};
     feet[swing] = single->landing;
     zmp = target;
   }

@@ -175,13 +175,15 @@ int run(const RunOptions& options) {
                             {"time", f.time},
                             {"position_error", f.position},
                             {"yaw_error", f.yaw},
-                            {"height_error", f.height}});
+                            {"height_error", f.height},
+                            {"pitch_error", f.pitch}});
     }
     w["steps_planned"] = walking->plannedSteps();
     w["steps_measured"] = walking->footprints().size();
     w["max_landing_error"] = walking->maxPositionError();
     w["max_landing_yaw_error"] = walking->maxYawError();
     w["max_landing_height_error"] = walking->maxHeightError();
+    w["max_landing_pitch_error"] = walking->maxPitchError();
     w["final_com_error"] = walking->finalComError(result.final_com);
     w["zmp_error_rms"] = walking->zmpErrorRms();
     w["zmp_error_max"] = walking->zmpErrorMax();

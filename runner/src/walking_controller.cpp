@@ -193,18 +193,27 @@ void WalkingController::sampleReference(double t) {
   r.com_velocity = (1 - a) * p.com_velocity.col(k) + a * p.com_velocity.col(k1);
   r.zmp = (1 - a) * p.zmp.col(k) + a * p.zmp.col(k1);
   r.dcm = (1 - a) * generator_->dcm().col(k) + a * generator_->dcm().col(k1);
-  for (int i = 0; i < 2; ++i) {
-    const Eigen::Vector4d f = (1 - a) * p.foot_pose[i].col(k) + a * p.foot_pose[i].col(k1);
-    Eigen::Isometry3d& target = sole_targets_[static_cast<std::size_t>(i)];
-    target.setIdentity();
-    target.linear() = Eigen::AngleAxisd(f(3), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    target.translation() = Eigen::Vector3d(f(0), f(1), ground_ + f(2));
-  }
   const double tc = std::min(t, schedule_->duration());
   phase_hint_ = schedule_->phaseAt(tc, phase_hint_);
   const SchedulePhase& phase = schedule_->phases()[static_cast<std::size_t>(phase_hint_)];
   support_ = static_cast<int>(phase.support);
   phase_start_ = phase.start;
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector4d f = (1 - a) * p.foot_pose[i].col(k) + a * p.foot_pose[i].col(k1);
+    // Sole pitch: the stance foot's; a swing foot turns from its lift-off pitch to its
+    // landing pitch along a smoothstep of the swing.
+    double pitch = phase.feet[i].pitch;
+    if (phase.swing == i) {
+      const double g = std::clamp((tc - phase.start) / phase.duration, 0.0, 1.0);
+      pitch += (phase.landing.pitch - pitch) * g * g * (3.0 - 2.0 * g);
+    }
+    Eigen::Isometry3d& target = sole_targets_[static_cast<std::size_t>(i)];
+    target.setIdentity();
+    target.linear() = (Eigen::AngleAxisd(f(3), Eigen::Vector3d::UnitZ()) *
+                       Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
+                          .toRotationMatrix();
+    target.translation() = Eigen::Vector3d(f(0), f(1), ground_ + f(2));
+  }
   for (int i = 0; i < 2; ++i) {
     swing_fraction_[static_cast<std::size_t>(i)] =
         phase.swing == i ? std::clamp((tc - phase.start) / phase.duration, 0.0, 1.0) : -1.0;

@@ -60,6 +60,10 @@ void WalkingScore::observe(double t, const Eigen::Isometry3d& right, const Eigen
     const double yaw = std::atan2(pose.linear()(1, 0), pose.linear()(0, 0));
     e.yaw = std::abs(std::remainder(yaw - step.yaw, 2.0 * M_PI));
     e.height = std::abs(pose.translation().z() - (ground_ + step.z));
+    // R = Rz(yaw) Ry(pitch): the sole x axis is (cos yaw cos pitch, sin yaw cos pitch, -sin pitch).
+    const Eigen::Matrix3d& R = pose.linear();
+    const double pitch = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
+    e.pitch = std::abs(pitch - step.pitch);
     footprints_.push_back(e);
     ++next_;
   }
@@ -80,6 +84,12 @@ double WalkingScore::maxYawError() const {
 double WalkingScore::maxHeightError() const {
   double m = 0.0;
   for (const auto& f : footprints_) m = std::max(m, f.height);
+  return m;
+}
+
+double WalkingScore::maxPitchError() const {
+  double m = 0.0;
+  for (const auto& f : footprints_) m = std::max(m, f.pitch);
   return m;
 }
 

@@ -4,6 +4,7 @@
 # the plan carries no sole pitch, so the slope is approximated by stairs: one 0.25 m tread per
 # footprint rising 0.25 tan(0.0873) = 21.9 mm, the mean gradient 5 degrees; 8 alternating steps
 # of 0.25 m, the feet landing level. Down: biped_slope_down.yaml.
+# The true slope, walked with pitched soles from flat ground: biped_ramp_up.yaml.
 name: biped_slope
 duration: 12.5
 seed: 1

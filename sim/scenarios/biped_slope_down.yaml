@@ -1,6 +1,7 @@
 # The biped walking down the 5 degree slope of biped_slope.yaml (stairs of one 0.25 m tread per
 # footprint, 21.9 mm rise) under the `walking` controller, from planners/plans/slope_down.yaml:
 # it starts on the top landing facing -x, 8 alternating steps of 0.25 m down to the ground.
+# The true slope, walked with pitched soles from flat ground: biped_ramp_down.yaml.
 name: biped_slope_down
 duration: 12.5
 seed: 1

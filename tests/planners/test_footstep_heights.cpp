@@ -1,5 +1,6 @@
-// Footstep plans with per-step sole heights (Footstep::z): 2-D plans load unchanged and write
-// no heights, heights round-trip and are checked, and both pattern generators carry them: the
+// Footstep plans with per-step sole heights (Footstep::z) and pitches (Footstep::pitch): 2-D
+// plans load unchanged and write neither, heights and pitches round-trip and are checked, the
+// schedule carries each landing's pitch to the feet that follow, and both pattern generators carry them: the
 // stance soles at their planned heights, the swing apex swing_height above the higher end, and
 // the CoM height following the mean support height.
 #include <gtest/gtest.h>
@@ -22,6 +23,63 @@ TEST(FootstepHeights, TwoDimensionalPlansHaveZeroHeightsAndWriteNone) {
   const walk::FootstepPlan plan = walk::loadFootstepPlan(kPlans + "default.yaml");
   for (const walk::Footstep& s : plan.steps) EXPECT_EQ(s.z, 0.0);
   EXPECT_EQ(walk::footstepPlanToYaml(plan).find("z:"), std::string::npos);
+  for (const walk::Footstep& s : plan.steps) EXPECT_EQ(s.pitch, 0.0);
+  EXPECT_EQ(walk::footstepPlanToYaml(plan).find("pitch:"), std::string::npos);
+}
+
+TEST(FootstepHeights, RampPlanRoundTripsItsPitchesAndTheScheduleCarriesThem) {
+  const walk::FootstepPlan plan = walk::loadFootstepPlan(kPlans + "ramp_up.yaml");
+  ASSERT_EQ(plan.steps.size(), 9u);
+  // The first step lands on the flat, the others on the 5 degree incline (toe up: -5 degrees),
+  // each at the incline's height under its centre: (x - 0.375) tan(5 degrees).
+  EXPECT_EQ(plan.steps[0].pitch, 0.0);
+  EXPECT_EQ(plan.steps[0].z, 0.0);
+  for (std::size_t i = 1; i < plan.steps.size(); ++i) {
+    EXPECT_NEAR(plan.steps[i].pitch, -5.0 * M_PI / 180.0, 1e-4) << i;
+    EXPECT_NEAR(plan.steps[i].z, (plan.steps[i].position.x() - 0.375) * std::tan(5.0 * M_PI / 180.0),
+                1e-6) << i;
+  }
+  const std::string path = std::string(WALK_BINARY_DIR) + "/test_footstep_pitches.yaml";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs(walk::footstepPlanToYaml(plan).c_str(), f);
+    std::fclose(f);
+  }
+  const walk::FootstepPlan again = walk::loadFootstepPlan(path);
+  ASSERT_EQ(again.steps.size(), plan.steps.size());
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    EXPECT_EQ(again.steps[i].pitch, plan.steps[i].pitch) << i;
+  }
+  // Each single support lands its swing foot at the step's pitch; the phases after it start
+  // with that foot at that pitch, and the other foot keeps its own.
+  const walk::StepSchedule schedule(plan);
+  double pitch[2] = {0.0, 0.0};
+  for (const walk::SchedulePhase& ph : schedule.phases()) {
+    EXPECT_EQ(ph.feet[0].pitch, pitch[0]);
+    EXPECT_EQ(ph.feet[1].pitch, pitch[1]);
+    if (ph.swing >= 0) {
+      EXPECT_EQ(ph.landing.pitch, plan.steps[static_cast<std::size_t>(ph.step)].pitch);
+      pitch[ph.swing] = ph.landing.pitch;
+    }
+  }
+  EXPECT_EQ(schedule.finalFoot(0).pitch, pitch[0]);
+  EXPECT_EQ(schedule.finalFoot(1).pitch, pitch[1]);
+  // A pitch beyond +-0.5 rad or non-numeric is an error naming the key.
+  walk::FootstepPlan bad = plan;
+  bad.steps[2].pitch = 0.6;
+  try {
+    walk::validate(bad);
+    FAIL() << "accepted a pitch of 0.6 rad";
+  } catch (const walk::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("steps[2].pitch"), std::string::npos) << e.what();
+  }
+  try {
+    walk::loadFootstepPlan(kPlans + "default.yaml", {"steps[1].pitch=steep"});
+    FAIL() << "accepted a non-numeric pitch";
+  } catch (const walk::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("steps[1].pitch"), std::string::npos) << e.what();
+  }
 }
 
 TEST(FootstepHeights, StairsPlanRoundTripsItsHeights) {

@@ -4,6 +4,10 @@
 // footprint within 1 cm horizontally and 2 degrees of the plan and within 5 mm of its planned
 // height (a foot that caught a riser edge or was planned flat lands 5 cm off), the final CoM
 // within 2 cm of the final feet's midpoint and 10 cm higher than at the start (within 1 cm).
+// And up a true 5 degree ramp (sim/scenarios/biped_ramp_up.yaml, planners/plans/ramp_up.yaml,
+// the first 4 steps): every footprint within 1 cm and 2 degrees of the plan, within 5 mm of its
+// height and 1 degree of its planned sole pitch (a level sole on the incline would be 5 degrees
+// off); the same steps planned with level soles do not walk.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -57,6 +61,59 @@ TEST(WalkingStairs, ClimbsTwoTreadsOfFiveCentimetres) {
               1e3 * score.finalComError(com), 1e3 * (com.z() - com_z0));
   EXPECT_LT(score.finalComError(com), 0.02);
   EXPECT_NEAR(com.z() - com_z0, 0.10, 0.01);
+}
+
+const std::string kRamp = std::string(WALK_SOURCE_DIR) + "/sim/scenarios/biped_ramp_up.yaml";
+
+TEST(WalkingRamp, WalksUpAFiveDegreeRampWithPitchedSoles) {
+  sim::Scenario sc =
+      sim::loadScenario(kRamp, controllerRegistry(), &sim::test::shippedPosture,
+                        {"controller.config.steps=4", "duration=" + std::to_string(kFourStepDuration),
+                         "log.rate=100"});
+  sim::Simulation sim(sc.setup, std::move(sc.controller));
+  const auto scored = walk::test::walkScored(sim);
+  const WalkingScore& score = *scored;
+  const sim::RunResult& r = sim.result();
+  ASSERT_EQ(r.status, sim::RunStatus::Completed) << r.message;
+  EXPECT_FALSE(r.fell);
+  ASSERT_EQ(score.footprints().size(), 4u);
+  for (const FootprintError& f : score.footprints()) {
+    std::printf("ramp step %d (%s): landing error %.2f mm, yaw %.3f deg, height %.2f mm, "
+                "pitch %.3f deg\n",
+                f.step, f.foot == 0 ? "right" : "left", 1e3 * f.position, f.yaw * 180.0 / M_PI,
+                1e3 * f.height, f.pitch * 180.0 / M_PI);
+    EXPECT_LT(f.position, 0.01) << "step " << f.step;
+    EXPECT_LT(f.yaw, 2.0 * M_PI / 180.0) << "step " << f.step;
+    EXPECT_LT(f.height, 0.005) << "step " << f.step;
+    EXPECT_LT(f.pitch, 1.0 * M_PI / 180.0) << "step " << f.step;
+  }
+  EXPECT_LT(score.finalComError(sim.groundTruth().com), 0.02);
+}
+
+TEST(WalkingRamp, LevelSolesDoNotWalkTheRamp) {
+  // The same plan with every pitch 0: the soles land on their toes and the walk fails.
+  std::vector<std::string> overrides = {"controller.config.steps=4",
+                                        "duration=" + std::to_string(kFourStepDuration)};
+  sim::Scenario sc = sim::loadScenario(kRamp, controllerRegistry(), &sim::test::shippedPosture,
+                                       overrides);
+  sim::Simulation probe(sc.setup, std::move(sc.controller));
+  const auto& walker = dynamic_cast<const WalkingController&>(probe.controller());
+  FootstepPlan level = walker.loadedPlan();
+  for (Footstep& s : level.steps) s.pitch = 0.0;
+  const std::string path = std::string(WALK_BINARY_DIR) + "/test_ramp_level_soles.yaml";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs(footstepPlanToYaml(level).c_str(), f);
+    std::fclose(f);
+  }
+  overrides.push_back("controller.config.plan=" + path);
+  sim::Scenario flat = sim::loadScenario(kRamp, controllerRegistry(), &sim::test::shippedPosture,
+                                         overrides);
+  sim::Simulation sim(flat.setup, std::move(flat.controller));
+  while (sim.step()) {
+  }
+  EXPECT_NE(sim.result().status, sim::RunStatus::Completed);
 }
 
 }  // namespace

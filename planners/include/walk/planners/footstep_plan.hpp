@@ -26,12 +26,14 @@
 ///     - {foot: right, position: [0.2, -0.1], yaw: 0.0}
 ///     - {foot: left, position: [0.4, 0.1], yaw: 0.0}
 ///     - {foot: right, position: [0.6, -0.1], yaw: 0.0, z: 0.05}  # optional sole height
+///     - {foot: left, position: [0.8, 0.1], yaw: 0.0, z: 0.07, pitch: -0.0873}  # and pitch
 /// \endcode
 ///
 /// Positions are the sole centres in the world frame [m], yaw the foot heading about world z
-/// [rad]. A step's optional `z` is the height of its (level) sole above the plan's ground, the
-/// plane of the initial feet (z = 0); absent it is 0, so 2-D plans load unchanged, and it is
-/// written only when non-zero. The generators plan the CoM and ZMP on the horizontal plane; the
+/// [rad]. A step's optional `z` is the height of its sole centre above the plan's ground, the
+/// plane of the initial feet (z = 0), and its optional `pitch` the sole's pitch about its own
+/// lateral axis (FootPose::pitch; toe up on ground rising ahead is negative); absent they are
+/// 0, so 2-D plans load unchanged, and they are written only when non-zero. The generators plan the CoM and ZMP on the horizontal plane; the
 /// swing foot's apex lies swing_height above the higher of lift-off and touch-down, and the CoM
 /// height follows the mean support height (foot_trajectory.hpp). Timeline: stand for initial_double_support with the ZMP at the
 /// centre of the feet; for each step a double support of double_support (ZMP moves linearly
@@ -62,6 +64,10 @@ struct FootPose {
   double yaw = 0.0;
   /// Sole height above the plan's ground [m] (0 for the initial feet).
   double z = 0.0;
+  /// Sole pitch [rad]: the rotation about the sole's own lateral (y) axis after its heading,
+  /// right-handed (toe down > 0); a sole on ground rising along its heading by angle a has
+  /// pitch -a (0 for the initial feet).
+  double pitch = 0.0;
 };
 
 /// One footstep: which foot lands where.
@@ -74,6 +80,10 @@ struct Footstep {
   double yaw = 0.0;
   /// Landing sole height above the plan's ground [m] (key z, optional, default 0).
   double z = 0.0;
+  /// Landing sole pitch [rad] (key pitch, optional, default 0, |pitch| <= kMaxPitch): see
+  /// FootPose::pitch. Only the foot's orientation: the pattern's ZMP stays on the plan's
+  /// ground plane.
+  double pitch = 0.0;
 };
 
 /// Durations of the phases of the walk [s].
@@ -119,6 +129,7 @@ struct FootstepPlanLimits {
   static constexpr double kMaxPhase = 1e4;         ///< longest phase duration [s]
   static constexpr double kMaxCoordinate = 1e4;    ///< foot positions, swing height, sole [m]
   static constexpr double kMaxYaw = 1e3;           ///< foot headings [rad]
+  static constexpr double kMaxPitch = 0.5;         ///< sole pitch [rad]
   static constexpr double kMaxSamples = 1e7;       ///< samples of the whole pattern
   static constexpr int kMaxPreviewSamples = 100000;  ///< preview horizon N
 };

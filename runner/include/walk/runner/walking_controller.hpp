@@ -16,9 +16,11 @@
 /// Per tick at pattern time t (linear interpolation between the pattern's samples of period T,
 /// the last sample held after the end):
 ///  - reference: CoM position and velocity, the ZMP of the pattern's CoM motion, its DCM;
-///  - sole targets: the pattern's foot pose (x, y, z above the initial sole height, yaw), level;
-///    the plan's step heights (Footstep::z) are heights above the initial soles, so stairs and
-///    slopes are walked from the plan alone, never from the simulator's terrain;
+///  - sole targets: the pattern's foot pose (x, y, z above the initial sole height, yaw) and
+///    the plan's sole pitch (Footstep::pitch: the stance foot's; a swing foot turns from its
+///    lift-off pitch to its landing pitch along a smoothstep of the swing); the plan's step
+///    heights (Footstep::z) are heights above the initial soles, so stairs and slopes are
+///    walked from the plan alone, never from the simulator's terrain;
 ///  - CoM height: the pattern's, which follows the plan's mean support height, above the
 ///    initial soles;
 ///  - touch-down: a planned swing foot that already carries more than touchdown_force in the

@@ -6,7 +6,8 @@
 /// (the end of its swing phase, step_schedule.hpp):
 ///   landing error = |p_true - p_plan| (horizontal), |yaw_true - yaw_plan| (wrapped) and
 ///   |z_true - (z_0 + z_plan)| (height; z_0 the mean height of the true initial soles, z_plan
-///   the step's planned height, Footstep::z),
+///   the step's planned height, Footstep::z) and |theta_true - theta_plan| (sole pitch about
+///   its own lateral axis after its heading, Footstep::pitch),
 ///   final CoM error = |c_true(T) - m| (horizontal), m the midpoint of the plan's final feet;
 /// and, when built with a pattern generator, the ZMP error |p - p_ref| of the ZMP measured by
 /// the foot sensors at the true sole poses (GroundTruth::zmp) against the ZMP of the pattern's
@@ -33,6 +34,7 @@ struct FootprintError {
   double position = 0.0;   ///< horizontal landing error [m]
   double yaw = 0.0;        ///< |yaw error| [rad]
   double height = 0.0;     ///< |height error| [m]
+  double pitch = 0.0;      ///< |sole pitch error| [rad]
 };
 
 class WalkingScore {
@@ -61,6 +63,7 @@ class WalkingScore {
   double maxPositionError() const;
   double maxYawError() const;
   double maxHeightError() const;
+  double maxPitchError() const;
   /// Steps of the plan, and how many were measured.
   int plannedSteps() const { return static_cast<int>(plan_.steps.size()); }
   /// |c_xy - midpoint of the plan's final feet| [m].
