@@ -2,7 +2,8 @@
 # 0.8 s single and 0.2 s double support) under the `walking` controller: ZMP preview control
 # for the pattern, zmp_admittance, whole-body IK to the joint servos with gravity feed-forward.
 # Other choices: --set controller.config.generator=dcm,
-# --set "controller.config.stabilizer={type: dcm_feedback}", --set controller.config.steps=4,
+# --set "controller.config.stabilizer={type: dcm_feedback}" (its desired ZMP tracked by Choi's
+# CoM-ZMP admittance about the pattern, runner/zmp_tracking.hpp), --set controller.config.steps=4,
 # --set "controller.config.step_adaptation={enabled: true}" (push recovery by stepping).
 name: biped_walk
 duration: 14.0

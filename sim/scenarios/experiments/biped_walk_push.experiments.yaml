@@ -18,6 +18,14 @@ strategies:
     set: {controller.config.generator: dcm}
   - name: dcm-zmp_admittance-adapt
     set: {controller.config.generator: dcm, controller.config.step_adaptation: {enabled: true}}
+  - name: preview-dcm_feedback
+    set: {controller.config.generator: preview, controller.config.stabilizer: {type: dcm_feedback}}
+  - name: preview-dcm_feedback-adapt
+    set: {controller.config.generator: preview, controller.config.stabilizer: {type: dcm_feedback}, controller.config.step_adaptation: {enabled: true}}
+  - name: dcm-dcm_feedback
+    set: {controller.config.generator: dcm, controller.config.stabilizer: {type: dcm_feedback}}
+  - name: dcm-dcm_feedback-adapt
+    set: {controller.config.generator: dcm, controller.config.stabilizer: {type: dcm_feedback}, controller.config.step_adaptation: {enabled: true}}
 experiments:
   - name: push_forward
     scenario: ../biped_walk.yaml
