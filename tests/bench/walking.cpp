@@ -1,8 +1,9 @@
 // The `walking` controller (runner/walking_controller.hpp) on the shipped biped walking the
 // default plan in ODE (sim/scenarios/biped_walk.yaml): the cost of one 1 kHz control tick
 // (pattern lookup + state observer + stabilizer + swing feet and touch-down + feed-forward +
-// whole-body IK) per pattern generator, during single support, and the real-time factor of
-// 4 s of the walk with the controller in the loop.
+// whole-body IK) per pattern generator (and with dcm_feedback, whose desired ZMP the CoM-ZMP
+// admittance tracks, runner/zmp_tracking.hpp), during single support, and the real-time factor
+// of 4 s of the walk with the controller in the loop.
 //
 //   bench_walking --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
@@ -101,8 +102,14 @@ struct Walk {
   std::unique_ptr<walk::sim::Simulation> sim;
 };
 
-Walk walk(const std::string& generator, std::vector<std::string> overrides) {
-  overrides.push_back("controller.config.generator=" + generator);
+// `variant`: a generator name, optionally "+" a stabilizer (e.g. "dcm+dcm_feedback"; without
+// it the scenario's zmp_admittance).
+Walk walk(const std::string& variant, std::vector<std::string> overrides) {
+  const auto plus = variant.find('+');
+  overrides.push_back("controller.config.generator=" + variant.substr(0, plus));
+  if (plus != std::string::npos) {
+    overrides.push_back("controller.config.stabilizer={type: " + variant.substr(plus + 1) + "}");
+  }
   auto s = walk::sim::loadScenario(kScenario, walk::runner::controllerRegistry(),
                                    &walk::sim::test::shippedPosture, overrides);
   auto timed = std::make_unique<TimedController>(std::move(s.controller));
@@ -176,21 +183,19 @@ void realTimeFactor(benchmark::State& state, const std::string& generator) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(tick, preview, std::string("preview"))->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(tick, dcm, std::string("dcm"))->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(tickInLoop, preview, std::string("preview"))
-    ->Name("tick_in_loop/preview")
-    ->UseManualTime()
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(tickInLoop, dcm, std::string("dcm"))
-    ->Name("tick_in_loop/dcm")
-    ->UseManualTime()
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(realTimeFactor, preview, std::string("preview"))
-    ->Name("real_time_factor/preview")
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(realTimeFactor, dcm, std::string("dcm"))
-    ->Name("real_time_factor/dcm")
-    ->Unit(benchmark::kMillisecond);
+#define WALK_BENCHMARKS(tag, variant)                                                   \
+  BENCHMARK_CAPTURE(tick, tag, std::string(variant))->Unit(benchmark::kMicrosecond);     \
+  BENCHMARK_CAPTURE(tickInLoop, tag, std::string(variant))                               \
+      ->Name("tick_in_loop/" #tag)                                                       \
+      ->UseManualTime()                                                                  \
+      ->Unit(benchmark::kMicrosecond);                                                   \
+  BENCHMARK_CAPTURE(realTimeFactor, tag, std::string(variant))                           \
+      ->Name("real_time_factor/" #tag)                                                   \
+      ->Unit(benchmark::kMillisecond)
+
+WALK_BENCHMARKS(preview, "preview");
+WALK_BENCHMARKS(dcm, "dcm");
+WALK_BENCHMARKS(preview_dcm_feedback, "preview+dcm_feedback");
+WALK_BENCHMARKS(dcm_dcm_feedback, "dcm+dcm_feedback");
 
 BENCHMARK_MAIN();
