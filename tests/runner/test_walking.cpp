@@ -58,10 +58,7 @@ TEST_P(EveryCombination, WalksFourStepsOntoThePlan) {
   const auto& walker = dynamic_cast<const WalkingController&>(sim.controller());
   const auto scored = walk::test::walkScored(sim);
   const WalkingScore& score = *scored;
-  const sim::RunResult& r = sim.result();
-  ASSERT_EQ(r.status, sim::RunStatus::Completed) << r.message;
-  EXPECT_FALSE(r.fell);
-  ASSERT_EQ(score.footprints().size(), 4u);
+  ASSERT_TRUE(walk::test::walkedAllSteps(sim, score, 4u));
   for (const FootprintError& f : score.footprints()) {
     std::printf("%s step %d (%s): landing error %.2f mm, yaw %.3f deg\n", name.c_str(),
                 f.step, f.foot == 0 ? "right" : "left", 1e3 * f.position, f.yaw * 180.0 / M_PI);

@@ -43,10 +43,7 @@ TEST(WalkingStairs, ClimbsTwoTreadsOfFiveCentimetres) {
   EXPECT_NEAR(walker.plan().steps[3].z, 0.10, 1e-12);
   const auto scored = walk::test::walkScored(sim);
   const WalkingScore& score = *scored;
-  const sim::RunResult& r = sim.result();
-  ASSERT_EQ(r.status, sim::RunStatus::Completed) << r.message;
-  EXPECT_FALSE(r.fell);
-  ASSERT_EQ(score.footprints().size(), 4u);
+  ASSERT_TRUE(walk::test::walkedAllSteps(sim, score, 4u));
   for (const FootprintError& f : score.footprints()) {
     std::printf("stairs step %d (%s): landing error %.2f mm, yaw %.3f deg, height %.2f mm\n",
                 f.step, f.foot == 0 ? "right" : "left", 1e3 * f.position, f.yaw * 180.0 / M_PI,
@@ -56,7 +53,7 @@ TEST(WalkingStairs, ClimbsTwoTreadsOfFiveCentimetres) {
     EXPECT_LT(f.height, 0.005) << "step " << f.step;
   }
   const Eigen::Vector3d com = sim.groundTruth().com;  // the run's last step
-  const double com_z0 = r.initial_com.z();
+  const double com_z0 = sim.result().initial_com.z();
   std::printf("stairs: final CoM %.2f mm from the final feet's midpoint, %.2f mm up\n",
               1e3 * score.finalComError(com), 1e3 * (com.z() - com_z0));
   EXPECT_LT(score.finalComError(com), 0.02);
@@ -73,10 +70,7 @@ TEST(WalkingRamp, WalksUpAFiveDegreeRampWithPitchedSoles) {
   sim::Simulation sim(sc.setup, std::move(sc.controller));
   const auto scored = walk::test::walkScored(sim);
   const WalkingScore& score = *scored;
-  const sim::RunResult& r = sim.result();
-  ASSERT_EQ(r.status, sim::RunStatus::Completed) << r.message;
-  EXPECT_FALSE(r.fell);
-  ASSERT_EQ(score.footprints().size(), 4u);
+  ASSERT_TRUE(walk::test::walkedAllSteps(sim, score, 4u));
   for (const FootprintError& f : score.footprints()) {
     std::printf("ramp step %d (%s): landing error %.2f mm, yaw %.3f deg, height %.2f mm, "
                 "pitch %.3f deg\n",

@@ -2,7 +2,10 @@
 // Runs a `walking` simulation to its end while scoring the walk from the ground truth: the
 // controller's plan anchored on the true initial soles (r_sole, l_sole), every footprint
 // measured from the true sole poses after each step (walking_score.hpp).
+#include <cstddef>
 #include <memory>
+
+#include <gtest/gtest.h>
 
 #include "walk/runner/walking_controller.hpp"
 #include "walk/runner/walking_score.hpp"
@@ -20,6 +23,22 @@ inline std::unique_ptr<runner::WalkingScore> walkScored(sim::Simulation& sim) {
     score->observe(sim.world().time() - t0, sim.robot().linkPose(right), sim.robot().linkPose(left));
   }
   return score;
+}
+
+// The run completed without a fall and every one of `steps` footprints was measured.
+inline ::testing::AssertionResult walkedAllSteps(const sim::Simulation& sim,
+                                                 const runner::WalkingScore& score,
+                                                 std::size_t steps) {
+  const sim::RunResult& r = sim.result();
+  if (r.status != sim::RunStatus::Completed) {
+    return ::testing::AssertionFailure() << "the run did not complete: " << r.message;
+  }
+  if (r.fell) return ::testing::AssertionFailure() << "the robot fell";
+  if (score.footprints().size() != steps) {
+    return ::testing::AssertionFailure() << score.footprints().size() << " of " << steps
+                                         << " footprints measured";
+  }
+  return ::testing::AssertionSuccess();
 }
 
 }  // namespace walk::test
