@@ -7,8 +7,9 @@
 # stays at the height where it found the ground for its stance. Other seeds:
 # --set terrain.rough_seed=N; other stabilizers: --set "controller.config.stabilizer={type: dcm_feedback}".
 # Status (issue 12): with seeds 1-3 both zmp_admittance and dcm_feedback walk all 10 steps;
-# dcm_feedback keeps every landing within 4 mm and 0.3 degrees of the plan (x-y) and the final
-# CoM within 8.4 mm, zmp_admittance within 15 mm (seed 3) and 22.6 mm.
+# dcm_feedback keeps every landing within 3.7 mm and 0.31 degrees of the plan (x-y) and the
+# final CoM within 7.6 mm; zmp_admittance within 12.8 mm and 1.8 degrees (seed 3; 4.0 mm on
+# seeds 1-2) and 15.3 mm.
 # Not solved: tiles under the sole edges (--set "terrain.rough_offset=[0, 0]", the footprints
 # then straddle tile edges): the sole rests on an edge and the robot tips about it; it fails
 # within 1-8 s with every stabilizer, also with the stance feet's admittance on.
