@@ -197,26 +197,23 @@ void WalkingController::sampleReference(double t) {
   phase_hint_ = schedule_->phaseAt(tc, phase_hint_);
   const SchedulePhase& phase = schedule_->phases()[static_cast<std::size_t>(phase_hint_)];
   support_ = static_cast<int>(phase.support);
-  phase_start_ = phase.start;
+  const double progress = std::clamp((tc - phase.start) / phase.duration, 0.0, 1.0);
   for (int i = 0; i < 2; ++i) {
+    const auto j = static_cast<std::size_t>(i);
+    swing_fraction_[j] = phase.swing == i ? progress : -1.0;
     const Eigen::Vector4d f = (1 - a) * p.foot_pose[i].col(k) + a * p.foot_pose[i].col(k1);
     // Sole pitch: the stance foot's; a swing foot turns from its lift-off pitch to its
     // landing pitch along a smoothstep of the swing.
     double pitch = phase.feet[i].pitch;
     if (phase.swing == i) {
-      const double g = std::clamp((tc - phase.start) / phase.duration, 0.0, 1.0);
-      pitch += (phase.landing.pitch - pitch) * g * g * (3.0 - 2.0 * g);
+      pitch += (phase.landing.pitch - pitch) * progress * progress * (3.0 - 2.0 * progress);
     }
-    Eigen::Isometry3d& target = sole_targets_[static_cast<std::size_t>(i)];
+    Eigen::Isometry3d& target = sole_targets_[j];
     target.setIdentity();
     target.linear() = (Eigen::AngleAxisd(f(3), Eigen::Vector3d::UnitZ()) *
                        Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
                           .toRotationMatrix();
     target.translation() = Eigen::Vector3d(f(0), f(1), ground_ + f(2));
-  }
-  for (int i = 0; i < 2; ++i) {
-    swing_fraction_[static_cast<std::size_t>(i)] =
-        phase.swing == i ? std::clamp((tc - phase.start) / phase.duration, 0.0, 1.0) : -1.0;
   }
 }
 
@@ -239,14 +236,16 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
   if (s.contacts == 0) return sim::ControlStatus::Ok;  // nothing to stand on: hold
   const double t = sensors.time - t0_ + (adaptation_ ? adaptation_->advance() : 0.0);
   sampleReference(t);
+  // The schedule phase of this tick (sampleReference found it) and the time in the schedule.
+  const SchedulePhase& phase = schedule_->phases()[static_cast<std::size_t>(phase_hint_)];
+  const double tc = std::min(t, schedule_->duration());
   if (adaptation_) {
     for (std::size_t k = 0; k < 2; ++k) {
       sole_xy_[k] = s.soles[k].translation().head<2>();
       sole_contact_[k] = s.feet[k].in_contact;
     }
-    adaptation_->update(schedule_->phases()[static_cast<std::size_t>(phase_hint_)],
-                        std::min(t, schedule_->duration()), dt_, s.com.head<2>(), s.dcm,
-                        sole_xy_, sole_contact_, input_.reference, sole_targets_);
+    adaptation_->update(phase, tc, dt_, s.com.head<2>(), s.dcm, sole_xy_, sole_contact_,
+                        input_.reference, sole_targets_);
   }
   // Tracking of the pattern, relative to the planned stance feet (so that the estimator's
   // odometry drift, which moves the estimated CoM and soles alike, does not count).
@@ -307,7 +306,7 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
       // Late contact: planned on the ground but not loaded yet; keep descending. Once loaded,
       // the foot stays where it found the ground for the rest of its stance.
       if (!loaded && support_ == static_cast<int>(SupportPhase::Double) &&
-          std::min(t, schedule_->duration()) - phase_start_ > config_.touchdown_delay) {
+          tc - phase.start > config_.touchdown_delay) {
         height_offset_[k] = std::max(-config_.touchdown_depth,
                                      height_offset_[k] - dt_ * config_.touchdown_speed);
       }

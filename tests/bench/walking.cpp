@@ -33,6 +33,9 @@
 // the plan (the controller stops at 3.2 s, CoM off the pattern).
 // On a quiet machine (13:24 UTC, load average 0.9, medians of 5): tick 22.3 us / 22.7 us,
 // tick_in_loop 32.6 us / 32.6 us, real-time factor 8.8x / 8.8x, controller 26 % of it.
+// With the dcm_feedback variants (load average 0.5, medians of 5): tick 20.2 / 20.5 us
+// (zmp_admittance), 17.1 / 15.8 us (dcm_feedback); tick_in_loop 29.4 / 29.4 / 29.9 / 30.1 us;
+// real-time factor 9.77x / 9.74x / 9.59x / 9.41x, controller 26 % of it.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <string>
 
@@ -18,6 +19,13 @@
 namespace {
 
 const std::string kPlans = std::string(WALK_SOURCE_DIR) + "/planners/plans/";
+
+// The plan written as YAML to the build folder under `name` and loaded back.
+walk::FootstepPlan roundTrip(const walk::FootstepPlan& plan, const std::string& name) {
+  const std::string path = std::string(WALK_BINARY_DIR) + "/" + name;
+  std::ofstream(path) << walk::footstepPlanToYaml(plan);
+  return walk::loadFootstepPlan(path);
+}
 
 TEST(FootstepHeights, TwoDimensionalPlansHaveZeroHeightsAndWriteNone) {
   const walk::FootstepPlan plan = walk::loadFootstepPlan(kPlans + "default.yaml");
@@ -39,14 +47,7 @@ TEST(FootstepHeights, RampPlanRoundTripsItsPitchesAndTheScheduleCarriesThem) {
     EXPECT_NEAR(plan.steps[i].z, (plan.steps[i].position.x() - 0.375) * std::tan(5.0 * M_PI / 180.0),
                 1e-6) << i;
   }
-  const std::string path = std::string(WALK_BINARY_DIR) + "/test_footstep_pitches.yaml";
-  {
-    std::FILE* f = std::fopen(path.c_str(), "w");
-    ASSERT_NE(f, nullptr);
-    std::fputs(walk::footstepPlanToYaml(plan).c_str(), f);
-    std::fclose(f);
-  }
-  const walk::FootstepPlan again = walk::loadFootstepPlan(path);
+  const walk::FootstepPlan again = roundTrip(plan, "test_footstep_pitches.yaml");
   ASSERT_EQ(again.steps.size(), plan.steps.size());
   for (std::size_t i = 0; i < plan.steps.size(); ++i) {
     EXPECT_EQ(again.steps[i].pitch, plan.steps[i].pitch) << i;
@@ -88,15 +89,7 @@ TEST(FootstepHeights, StairsPlanRoundTripsItsHeights) {
   for (std::size_t i = 0; i < plan.steps.size(); ++i) {
     EXPECT_NEAR(plan.steps[i].z, 0.05 * static_cast<double>(i / 2 + 1), 1e-12) << i;
   }
-  const std::string yaml = walk::footstepPlanToYaml(plan);
-  const std::string path = std::string(WALK_BINARY_DIR) + "/test_footstep_heights.yaml";
-  {
-    std::FILE* f = std::fopen(path.c_str(), "w");
-    ASSERT_NE(f, nullptr);
-    std::fputs(yaml.c_str(), f);
-    std::fclose(f);
-  }
-  const walk::FootstepPlan again = walk::loadFootstepPlan(path);
+  const walk::FootstepPlan again = roundTrip(plan, "test_footstep_heights.yaml");
   ASSERT_EQ(again.steps.size(), plan.steps.size());
   for (std::size_t i = 0; i < plan.steps.size(); ++i) EXPECT_EQ(again.steps[i].z, plan.steps[i].z);
   // An override sets one step's height; a non-numeric height is an error naming the key.

@@ -1,7 +1,7 @@
 // The `walking` controller on the shipped biped in ODE, scored from the simulator's ground truth
 // against the footstep plan anchored on the robot's true initial soles (walking_score.hpp):
-// 4 steps of 0.2 m with each pattern generator and each position stabilizer, every footprint within 1 cm and 2 degrees of the
-// plan and the final CoM within 2 cm of the final feet's midpoint (issue 12's flat-ground goals);
+// 4 steps of 0.2 m with each pattern generator and each position stabilizer, every footprint
+// within 1 cm and 2 degrees of the plan and the final CoM within 2 cm of the final feet's midpoint (issue 12's flat-ground goals);
 // update() allocates nothing; a NaN sensor value fails safely; a bad plan is an error naming it.
 #include <gtest/gtest.h>
 
@@ -44,16 +44,21 @@ using Combination = std::pair<std::string, std::string>;
 
 class EveryCombination : public ::testing::TestWithParam<Combination> {};
 
-std::string stabilizerOverride(const std::string& stabilizer) {
-  return stabilizer == "zmp_admittance" ? std::string("log.rate=100")
-                                        : "controller.config.stabilizer={type: " + stabilizer + "}";
+// The overrides with `stabilizer` in place of the scenario's zmp_admittance.
+std::vector<std::string> withStabilizer(std::vector<std::string> overrides,
+                                        const std::string& stabilizer) {
+  if (stabilizer != "zmp_admittance") {
+    overrides.push_back("controller.config.stabilizer={type: " + stabilizer + "}");
+  }
+  return overrides;
 }
 
 TEST_P(EveryCombination, WalksFourStepsOntoThePlan) {
   const std::string name = GetParam().first + "-" + GetParam().second;
-  sim::Scenario sc = scenario({"controller.config.steps=4", "controller.config.generator=" + GetParam().first,
-                               stabilizerOverride(GetParam().second),
-                               "duration=" + std::to_string(kFourStepDuration), "log.rate=100"});
+  sim::Scenario sc = scenario(withStabilizer(
+      {"controller.config.steps=4", "controller.config.generator=" + GetParam().first,
+       "duration=" + std::to_string(kFourStepDuration), "log.rate=100"},
+      GetParam().second));
   sim::Simulation sim(sc.setup, std::move(sc.controller));
   const auto& walker = dynamic_cast<const WalkingController&>(sim.controller());
   const auto scored = walk::test::walkScored(sim);
@@ -117,7 +122,7 @@ class EveryStabilizer : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryStabilizer, UpdateAllocatesNothingWhileWalking) {
   sim::Scenario sc =
-      scenario({"controller.config.steps=4", "duration=4", stabilizerOverride(GetParam())});
+      scenario(withStabilizer({"controller.config.steps=4", "duration=4"}, GetParam()));
   sim::Simulation sim(sc.setup, std::move(sc.controller));
   // Into the first single support (1.6 s initial double support, then the right foot swings).
   while (sim.sensors().time < 2.0) ASSERT_TRUE(sim.step());

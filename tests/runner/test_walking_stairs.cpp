@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -88,19 +89,11 @@ TEST(WalkingRamp, LevelSolesDoNotWalkTheRamp) {
   // The same plan with every pitch 0: the soles land on their toes and the walk fails.
   std::vector<std::string> overrides = {"controller.config.steps=4",
                                         "duration=" + std::to_string(kFourStepDuration)};
-  sim::Scenario sc = sim::loadScenario(kRamp, controllerRegistry(), &sim::test::shippedPosture,
-                                       overrides);
-  sim::Simulation probe(sc.setup, std::move(sc.controller));
-  const auto& walker = dynamic_cast<const WalkingController&>(probe.controller());
-  FootstepPlan level = walker.loadedPlan();
+  FootstepPlan level =
+      loadFootstepPlan(std::string(WALK_SOURCE_DIR) + "/planners/plans/ramp_up.yaml");
   for (Footstep& s : level.steps) s.pitch = 0.0;
   const std::string path = std::string(WALK_BINARY_DIR) + "/test_ramp_level_soles.yaml";
-  {
-    std::FILE* f = std::fopen(path.c_str(), "w");
-    ASSERT_NE(f, nullptr);
-    std::fputs(footstepPlanToYaml(level).c_str(), f);
-    std::fclose(f);
-  }
+  std::ofstream(path) << footstepPlanToYaml(level);
   overrides.push_back("controller.config.plan=" + path);
   sim::Scenario flat = sim::loadScenario(kRamp, controllerRegistry(), &sim::test::shippedPosture,
                                          overrides);

@@ -193,7 +193,6 @@ class WalkingController final : public sim::Controller {
   /// the stance; its value at lift-off fades out over the first half of the next swing.
   std::array<double, 2> height_offset_{}, liftoff_offset_{};
   int support_ = 0;
-  double phase_start_ = 0.0;  ///< start of the current schedule phase (pattern time) [s]
   int phase_hint_ = 0;
   Eigen::Isometry3d base_target_ = Eigen::Isometry3d::Identity();
   Eigen::VectorXd q_;
