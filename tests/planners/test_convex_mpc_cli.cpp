@@ -93,8 +93,12 @@ TEST(WalkMpcCli, ErrorsNameTheKey) {
 
 std::string scratch() { return std::string(WALK_BINARY_DIR) + "/test_convex_mpc_cli"; }
 
+// Captured output goes to a folder of the running test: ctest runs the tests of this file in
+// parallel processes, and a shared stdout file would be truncated under another test's reader.
 walk::test::ProgramOutput runArgs(const std::string& args) {
-  return walk::test::runCommand(kProgram + " " + args, scratch() + "/args");
+  return walk::test::runCommand(
+      kProgram + " " + args,
+      scratch() + "/args/" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
 }
 
 std::string writeInput(const std::string& tag, const std::string& text) {
