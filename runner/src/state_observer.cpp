@@ -60,15 +60,17 @@ StateObserver::StateObserver(const RobotModel& model, const std::vector<std::str
 }
 
 EstimatorStatus StateObserver::reset(const sim::SensorData& sensors) {
-  return observe(sensors, 0.0, true);
+  return observe(sensors, 0.0, true, Eigen::Vector3d::Zero());
 }
 
-EstimatorStatus StateObserver::update(const sim::SensorData& sensors, double dt) {
+EstimatorStatus StateObserver::update(const sim::SensorData& sensors, double dt,
+                                      const Eigen::Vector3d& expected_acceleration) {
   if (!(dt > 0.0)) return EstimatorStatus::Failed;
-  return observe(sensors, dt, false);
+  return observe(sensors, dt, false, expected_acceleration);
 }
 
-EstimatorStatus StateObserver::observe(const sim::SensorData& sensors, double dt, bool first) {
+EstimatorStatus StateObserver::observe(const sim::SensorData& sensors, double dt, bool first,
+                                       const Eigen::Vector3d& expected_acceleration) {
   const int n = state_.foot_count;
   if (static_cast<int>(sensors.feet.size()) != n || sensors.q.size() != model_->nq() ||
       sensors.qd.size() != model_->nq()) {
@@ -85,6 +87,7 @@ EstimatorStatus StateObserver::observe(const sim::SensorData& sensors, double dt
   in.gyro = sensors.imu.gyro;
   in.accel = sensors.imu.accel;
   in.foot_forces = forces_;
+  in.expected_acceleration = expected_acceleration;
   const EstimatorStatus status = first ? estimator_.reset(in) : estimator_.update(in, dt);
   if (status != EstimatorStatus::Ok) return status;
 
@@ -142,6 +145,7 @@ EstimatorStatus StateObserver::observe(const sim::SensorData& sensors, double dt
     }
   }
   state_.contacts = contacts;
+  corner_count_ = corners;
   state_.ground_height = contacts > 0 ? ground / contacts : state_.ground_height;
   if (contacts > 0) {
     polygon_.compute(corners_.leftCols(corners));
@@ -171,6 +175,21 @@ EstimatorStatus StateObserver::observe(const sim::SensorData& sensors, double dt
   state_.zmp_valid = zmp.has_value();
   if (zmp) state_.zmp = zmp->head<2>();
   return EstimatorStatus::Ok;
+}
+
+void StateObserver::translate(const Eigen::Vector2d& d) {
+  if (!d.allFinite()) return;
+  state_.base.translation().head<2>() += d;
+  state_.com.head<2>() += d;
+  state_.dcm += d;
+  state_.zmp += d;
+  for (int i = 0; i < state_.foot_count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    state_.soles[k].translation().head<2>() += d;
+    state_.feet[k].wrench.point.head<2>() += d;
+  }
+  corners_.leftCols(corner_count_).colwise() += d;
+  polygon_.compute(corners_.leftCols(corner_count_));
 }
 
 void StateObserver::fill(StabilizerInput& input) const {

@@ -33,12 +33,16 @@ void load(const ConfigNode& node, WalkingConfig& config) {
   loadPositionLayer(node, config.layer);
   if (const auto z = node.optionalChild("zmp_tracking")) load(*z, config.zmp_tracking);
   node.optional("feedforward", config.feedforward);
+  node.optional("stance_anchor", config.stance_anchor);
+  node.optional("tilt_compensation", config.tilt_compensation);
   node.optional("tracking_limit", config.tracking_limit, NumberCheck::between(1e-3, 10.0));
   if (const auto t = node.optionalChild("touchdown")) {
     t->optional("force", config.touchdown_force, NumberCheck::between(1e-3, 1e5));
     t->optional("speed", config.touchdown_speed, NumberCheck::between(1e-4, 10.0));
     t->optional("depth", config.touchdown_depth, NumberCheck::between(0.0, 0.2));
     t->optional("delay", config.touchdown_delay, NumberCheck::between(0.0, 1.0));
+    t->optional("foothold", config.touchdown_foothold);
+    t->optional("foothold_blend", config.touchdown_foothold_blend, NumberCheck::between(0.0, 1.0));
   }
   node.optional("step_adaptation", config.step_adaptation);
 }
@@ -158,6 +162,12 @@ void WalkingController::reset(const sim::ControllerContext& context,
   holding_.fill(false);
   swinging_.fill(false);
   liftoff_offset_.fill(0.0);
+  foothold_offset_.fill(Eigen::Vector3d::Zero());
+  foothold_goal_.fill(Eigen::Vector3d::Zero());
+  liftoff_foothold_.fill(Eigen::Vector3d::Zero());
+  anchored_.fill(true);  // the initial feet stand where the plan was moved to
+  anchor_.setZero();
+  expected_acceleration_.setZero();
   // Each sole starts where it stands: on uneven ground its height differs from their mean.
   for (std::size_t k = 0; k < 2; ++k) height_offset_[k] = s.soles[k].translation().z() - ground_;
   phase_hint_ = 0;
@@ -217,6 +227,50 @@ void WalkingController::sampleReference(double t) {
   }
 }
 
+namespace {
+
+// Moves a sole target by a planar offset (x, y, yaw about the vertical through the sole).
+void shiftPlanar(Eigen::Isometry3d& target, const Eigen::Vector3d& offset) {
+  target.translation().head<2>() += offset.head<2>();
+  target.linear() = Eigen::AngleAxisd(offset.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                    target.linear();
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector2d> WalkingController::anchorOffset(const ObservedState& s) const {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  int n = 0;
+  for (std::size_t k = 0; k < 2; ++k) {
+    if (swing_fraction_[k] >= 0.0 || !anchored_[k] || !s.feet[k].in_contact) continue;
+    sum += sole_targets_[k].translation().head<2>() + foothold_goal_[k].head<2>() -
+           s.soles[k].translation().head<2>();
+    ++n;
+  }
+  if (n == 0) return std::nullopt;
+  return sum / n;
+}
+
+void WalkingController::anchorFootholds(const ObservedState& s) {
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::size_t o = 1 - k;
+    const bool double_support = swing_fraction_[k] < 0.0 && swing_fraction_[o] < 0.0;
+    if (anchored_[k] || !anchored_[o] || !double_support) continue;
+    if (!(s.feet[k].wrench.force.z() > config_.touchdown_force) || !s.feet[o].in_contact) continue;
+    // The landed sole relative to the other stance sole, from the encoders alone.
+    const Eigen::Isometry3d relative = s.soles[o].inverse() * s.soles[k];
+    Eigen::Isometry3d other = sole_targets_[o];
+    shiftPlanar(other, foothold_goal_[o]);
+    const Eigen::Isometry3d landed = other * relative;
+    const Eigen::Vector2d d = landed.translation().head<2>() - sole_targets_[k].translation().head<2>();
+    const double yaw =
+        std::remainder(yawOf(landed.linear()) - yawOf(sole_targets_[k].linear()), 2.0 * M_PI);
+    if (!d.allFinite() || !std::isfinite(yaw)) continue;
+    foothold_goal_[k] = Eigen::Vector3d(d.x(), d.y(), yaw);
+    anchored_[k] = true;
+  }
+}
+
 sim::ControlStatus WalkingController::fail(const char* why) {
   if (!failed_) {
     failed_ = true;
@@ -229,7 +283,7 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
                                              sim::JointCommand& command) {
   command = command_;
   if (failed_) return sim::ControlStatus::Failed;
-  if (observer_->update(sensors, dt_) != EstimatorStatus::Ok) {
+  if (observer_->update(sensors, dt_, expected_acceleration_) != EstimatorStatus::Ok) {
     return fail("state estimation failed (non-finite or missing sensor data)");
   }
   const ObservedState& s = observer_->state();
@@ -247,6 +301,17 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
     adaptation_->update(phase, tc, dt_, s.com.head<2>(), s.dcm, sole_xy_, sole_contact_,
                         input_.reference, sole_targets_);
   }
+  // After the adaptation layer (which takes the estimate relative to the stance sole, and
+  // moves the sole targets): the estimate into the frame of the commanded feet.
+  if (config_.stance_anchor) {
+    anchor_ = anchorOffset(s).value_or(anchor_);
+    observer_->translate(anchor_);
+  }
+  if (config_.tilt_compensation) {  // for the next tick's orientation filter
+    const StabilizerReference& r = input_.reference;
+    const double w2 = config_.observer.gravity / std::max(r.com_position.z(), 1e-3);
+    expected_acceleration_.head<2>() = w2 * (r.com_position.head<2>() - r.zmp);
+  }
   // Tracking of the pattern, relative to the planned stance feet (so that the estimator's
   // odometry drift, which moves the estimated CoM and soles alike, does not count).
   Eigen::Vector2d sole_est = Eigen::Vector2d::Zero(), sole_plan = Eigen::Vector2d::Zero();
@@ -254,7 +319,7 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
   for (std::size_t k = 0; k < 2; ++k) {
     if (swing_fraction_[k] >= 0.0) continue;
     sole_est += s.soles[k].translation().head<2>();
-    sole_plan += sole_targets_[k].translation().head<2>();
+    sole_plan += sole_targets_[k].translation().head<2>() + foothold_goal_[k].head<2>();
     ++stance;
   }
   if (stance > 0) {
@@ -281,16 +346,21 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
   if (feet_admittance_) {
     feet_admittance_->update(output_.zmp, s.feet, s.soles, sole_size_, 2, dt_);
   }
+  if (config_.touchdown_foothold) anchorFootholds(s);
   for (int i = 0; i < 2; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const bool loaded = s.feet[k].wrench.force.z() > config_.touchdown_force;
     Eigen::Isometry3d target = sole_targets_[k];
     const double height = target.translation().z() - ground_;
     if (swing_fraction_[k] >= 0.0) {
-      if (!swinging_[k]) {  // lift-off: the stance's height correction fades over half a swing
+      if (!swinging_[k]) {  // lift-off: the stance's corrections fade over half a swing
         swinging_[k] = true;
         liftoff_offset_[k] = height_offset_[k];
+        liftoff_foothold_[k] = foothold_offset_[k];
+        anchored_[k] = false;
       }
+      foothold_offset_[k] = liftoff_foothold_[k] * std::max(0.0, 1.0 - 2.0 * swing_fraction_[k]);
+      foothold_goal_[k] = foothold_offset_[k];
       double z = height + liftoff_offset_[k] * std::max(0.0, 1.0 - 2.0 * swing_fraction_[k]);
       // Early contact in the second half of the swing: do not push the foot into the floor.
       if (swing_fraction_[k] > 0.5 && loaded && !holding_[k]) {
@@ -303,6 +373,10 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
     } else {
       swinging_[k] = false;
       holding_[k] = false;
+      // The measured foothold is taken in over foothold_blend (a step of the stiff servos'
+      // target would kick the robot).
+      foothold_offset_[k] += (foothold_goal_[k] - foothold_offset_[k]) *
+                             (dt_ / (config_.touchdown_foothold_blend + dt_));
       // Late contact: planned on the ground but not loaded yet; keep descending. Once loaded,
       // the foot stays where it found the ground for the rest of its stance.
       if (!loaded && support_ == static_cast<int>(SupportPhase::Double) &&
@@ -312,6 +386,7 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
       }
       target.translation().z() = ground_ + height + height_offset_[k];
     }
+    shiftPlanar(target, foothold_offset_[k]);
     feet_[k] = feet_admittance_ && s.feet[k].in_contact && swing_fraction_[k] < 0.0
                    ? feet_admittance_->apply(i, target)
                    : target;

@@ -92,7 +92,8 @@ FloatingBaseEstimator::FloatingBaseEstimator(const RobotModel& model,
 bool FloatingBaseEstimator::inputValid(const EstimatorInput& in) const {
   const std::size_t nq = static_cast<std::size_t>(model_->nq());
   const std::size_t n = feet_.size();
-  if (in.q.size() != nq || in.qd.size() != nq || !in.gyro.allFinite() || !in.accel.allFinite()) {
+  if (in.q.size() != nq || in.qd.size() != nq || !in.gyro.allFinite() || !in.accel.allFinite() ||
+      !in.expected_acceleration.allFinite()) {
     return false;
   }
   for (std::size_t j = 0; j < nq; ++j) {
@@ -201,7 +202,9 @@ EstimatorStatus FloatingBaseEstimator::update(const EstimatorInput& in, double d
   }
   // Stage 1 (state kept to restore it if stage 2 rejects the sample).
   const OrientationFilter saved = orientation_;
-  if (orientation_.update(in.gyro, in.accel, dt) != EstimatorStatus::Ok) {
+  const Eigen::Vector3d tilt_accel =
+      in.accel - orientation_.orientation().conjugate() * in.expected_acceleration;
+  if (orientation_.update(in.gyro, tilt_accel, dt) != EstimatorStatus::Ok) {
     return EstimatorStatus::Failed;
   }
   const Eigen::Quaterniond& imu = orientation_.orientation();

@@ -82,7 +82,16 @@ class StateObserver {
   /// non-finite or missing input.
   EstimatorStatus reset(const sim::SensorData& sensors);
   /// One tick after dt [s]; Failed (state left at the last good one) on bad input.
-  EstimatorStatus update(const sim::SensorData& sensors, double dt);
+  /// `expected_acceleration` (world, m/s^2): the base acceleration the controller plans, taken
+  /// out of the orientation filter's tilt correction (EstimatorInput::expected_acceleration).
+  EstimatorStatus update(const sim::SensorData& sensors, double dt,
+                         const Eigen::Vector3d& expected_acceleration = Eigen::Vector3d::Zero());
+
+  /// Moves the state of this tick by d in the horizontal plane: the base, CoM, DCM, ZMP, soles,
+  /// wrench points and support polygon (a controller whose frame is anchored on its stance
+  /// feet removes the odometry's horizontal drift this way). The next update() starts again
+  /// from the estimator's own frame. Allocates nothing.
+  void translate(const Eigen::Vector2d& d);
 
   const ObservedState& state() const { return state_; }
   const SupportPolygon& supportPolygon() const { return polygon_; }
@@ -92,7 +101,8 @@ class StateObserver {
   void fill(StabilizerInput& input) const;
 
  private:
-  EstimatorStatus observe(const sim::SensorData& sensors, double dt, bool first);
+  EstimatorStatus observe(const sim::SensorData& sensors, double dt, bool first,
+                          const Eigen::Vector3d& expected_acceleration);
 
   const RobotModel* model_;
   StateObserverConfig config_;
@@ -105,6 +115,7 @@ class StateObserver {
   Eigen::Matrix3Xd com_jacobian_;
   Eigen::VectorXd v_;
   Eigen::Matrix2Xd corners_;
+  int corner_count_ = 0;  ///< corners of the feet in contact in corners_
   SupportPolygon polygon_;
   ObservedState state_;
 };

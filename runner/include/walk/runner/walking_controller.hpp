@@ -132,6 +132,29 @@ struct WalkingConfig {
   /// [s] (>= 0): a late contact starts descending only this long after the planned touch-down
   /// (a foot that lands on time but lags its target by a millimetre is not pressed down).
   double touchdown_delay = 0.03;
+  /// Foothold re-anchoring (key touchdown.foothold): once a landed foot carries
+  /// touchdown_force in double support, its target is moved (x, y, yaw) to where it stands
+  /// relative to the other stance foot's target, measured by the encoders alone (the sole
+  /// poses' relative transform does not depend on the estimated base). Without it the servos'
+  /// landing error of each step stays in the commanded feet: the legs are pressed against each
+  /// other in double support, the trailing foot slips when it unloads, and the landings drift
+  /// from the plan step after step.
+  bool touchdown_foothold = true;
+  /// Time constant [s] (0..1) of the first-order blend from the planned to the measured
+  /// foothold (key touchdown.foothold_blend).
+  double touchdown_foothold_blend = 0.05;
+  /// Stance anchoring (key stance_anchor): the observed state is moved horizontally, each
+  /// tick, by the mean offset from the estimated stance soles to their targets (feet in
+  /// contact whose foothold is measured), so that the stabilizer sees the CoM, DCM and ZMP
+  /// relative to the feet it commands. Without it the odometry's drift (slips, about 1-4 mm
+  /// a step) moves the CoM away from the feet by as much.
+  bool stance_anchor = true;
+  /// Tilt compensation (key tilt_compensation): the pattern's CoM acceleration of the last
+  /// tick, g / z_c (c - p) horizontally (LIPM), is given to the orientation filter as the
+  /// base's expected acceleration. Without it the filter takes the CoM's step-to-step
+  /// acceleration for a tilt: 0.01-0.02 rad of pitch and roll error while walking, which puts
+  /// the estimated CoM 1-2 cm off the feet.
+  bool tilt_compensation = true;
   /// Online step adaptation for push recovery (key step_adaptation, default off).
   StepAdaptationConfig step_adaptation;
 };
@@ -162,6 +185,11 @@ class WalkingController final : public sim::Controller {
   sim::ControlStatus fail(const char* why);
   // Pattern sample interpolation at time t: fills input_.reference, sole_targets_, support_.
   void sampleReference(double t);
+  // Measures the foothold correction of a foot loaded in double support (touchdown.foothold).
+  void anchorFootholds(const ObservedState& s);
+  // Mean offset from the estimated stance soles (in contact, foothold measured) to their
+  // targets; none when no such foot (stance_anchor).
+  std::optional<Eigen::Vector2d> anchorOffset(const ObservedState& s) const;
 
   WalkingConfig config_;
   FootstepPlan loaded_plan_, plan_;
@@ -192,6 +220,14 @@ class WalkingController final : public sim::Controller {
   /// Sole height correction from touch-down (early contact > 0, late contact < 0), kept through
   /// the stance; its value at lift-off fades out over the first half of the next swing.
   std::array<double, 2> height_offset_{}, liftoff_offset_{};
+  /// Planar foothold correction (x, y, yaw) of each sole target: where a landed foot is,
+  /// measured from the other stance foot, minus where the pattern puts it; kept through the
+  /// stance and faded out over the first half of the next swing, like the height correction.
+  /// foothold_goal_ is the measured correction, foothold_offset_ the one applied (blended in).
+  std::array<Eigen::Vector3d, 2> foothold_offset_{}, foothold_goal_{}, liftoff_foothold_{};
+  std::array<bool, 2> anchored_{};  ///< the stance foot's foothold correction is measured
+  Eigen::Vector2d anchor_ = Eigen::Vector2d::Zero();  ///< last stance anchoring offset
+  Eigen::Vector3d expected_acceleration_ = Eigen::Vector3d::Zero();  ///< tilt_compensation
   int support_ = 0;
   int phase_hint_ = 0;
   Eigen::Isometry3d base_target_ = Eigen::Isometry3d::Identity();

@@ -90,6 +90,13 @@ struct EstimatorInput {
   std::span<const bool> contact_schedule = {};
   /// Contact trust of each foot in [0, 1] (ContactSource::Trust; feet order).
   std::span<const double> contact_trust = {};
+  /// Acceleration of the IMU that the caller expects, world axes [m/s^2] (zero: none; must be
+  /// finite). Only the orientation filter sees it: its tilt correction takes the specific force
+  /// minus this acceleration (rotated into IMU axes by the last orientation) as the measured up
+  /// axis. A walking robot's CoM accelerates at about 1 m/s^2 from step to step, which the
+  /// plain filter takes for a tilt of about 0.1 rad and follows at its correction gain's rate.
+  /// The Kalman filter's input u is always the raw specific force.
+  Eigen::Vector3d expected_acceleration = Eigen::Vector3d::Zero();
 };
 
 /// The estimate after an update (world frame, base link origin).
