@@ -60,45 +60,29 @@ TEST(FloatingBaseEstimator, StandingStillResetsToTheNominalPoseAndStays) {
   }
 }
 
-TEST(FloatingBaseEstimator, BaseMovingOverFixedFeetIsTracked) {
-  // Biped: base p(t) = p0 + v t, R(t) = Rz(r t) Ry(0.05), soles fixed at their nominal poses.
-  // q(t) from the leg IK, qd from J_foot [v; omega; qd] = 0 per leg; IMU gyro = R^T omega and
-  // accel = R^T (0, 0, g) (no acceleration). The estimator starts at rest: its velocity
-  // converges to v, its orientation and height stay on the truth.
-  const std::string urdf = robots::bipedUrdfPath();
-  const auto model = RobotModel::fromUrdfFile(urdf);
-  const auto posture = *robots::shippedNominalPosture(urdf);
-  RobotData data(model);
-  const Eigen::Vector3d p0(0.0, 0.0, posture.base_height), v(0.06, -0.03, 0.02);
-  const double rate = 0.15, pitch = 0.05, dt = 1e-3;
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  base.translation() = p0;
-  forwardKinematics(model, data, base, posture.q);
-  std::vector<Eigen::Isometry3d> soles;
-  for (const Leg& leg : model.legs()) soles.push_back(framePose(model, data, leg.foot));
-  std::vector<LegIk> ik;
-  for (int l = 0; l < 2; ++l) ik.emplace_back(model, l);
-
-  Eigen::VectorXd q = posture.q, qd = Eigen::VectorXd::Zero(model.nq());
-  Matrix6X J(6, model.nv());
-  std::vector<Eigen::Vector3d> forces(2, Eigen::Vector3d(0, 0, 200.0));
-  EstimatorInput in;
-  in.q = {q.data(), static_cast<std::size_t>(q.size())};
-  in.qd = {qd.data(), static_cast<std::size_t>(qd.size())};
-  in.foot_forces = forces;
-  // The sample of time t (fills q, qd, gyro, accel; returns the base pose).
-  const auto sample = [&](double t) {
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.linear() = (Eigen::AngleAxisd(rate * t, Eigen::Vector3d::UnitZ()) *
-                     Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
-                        .toRotationMatrix();
-    pose.translation() = p0 + v * t;
+// The biped's soles fixed at their nominal poses under a moving base: the sensor sample of a
+// base pose, twist and acceleration. q from the leg IK, qd from J_foot [v; omega; qd] = 0 per
+// leg; IMU gyro = R^T omega and accel = R^T (a + (0, 0, g)).
+struct FixedFeetSampler {
+  FixedFeetSampler(const RobotModel& m, const robots::NominalPosture& posture)
+      : model(m), data(m), q(posture.q), qd(Eigen::VectorXd::Zero(m.nq())), J(6, m.nv()),
+        forces(2, Eigen::Vector3d(0, 0, 200.0)) {
+    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+    base.translation() = Eigen::Vector3d(0.0, 0.0, posture.base_height);
+    forwardKinematics(model, data, base, posture.q);
+    for (const Leg& leg : model.legs()) soles.push_back(framePose(model, data, leg.foot));
+    for (int l = 0; l < 2; ++l) ik.emplace_back(model, l);
+    input.q = {q.data(), static_cast<std::size_t>(q.size())};
+    input.qd = {qd.data(), static_cast<std::size_t>(qd.size())};
+    input.foot_forces = forces;
+  }
+  void sample(const Eigen::Isometry3d& pose, const Eigen::Vector3d& v, const Eigen::Vector3d& omega,
+              const Eigen::Vector3d& acceleration) {
     for (int l = 0; l < 2; ++l) {
       const IkResult r = ik[static_cast<std::size_t>(l)].solve(pose, soles[static_cast<std::size_t>(l)], q);
       EXPECT_EQ(r.status, IkStatus::Converged);
     }
     forwardKinematics(model, data, pose, q);
-    const Eigen::Vector3d omega(0, 0, rate);
     for (const Leg& leg : model.legs()) {
       frameJacobian(model, data, leg.foot, J);
       Eigen::Matrix<double, 6, 6> Jq;
@@ -108,18 +92,48 @@ TEST(FloatingBaseEstimator, BaseMovingOverFixedFeetIsTracked) {
       const Eigen::Matrix<double, 6, 1> qd_leg = -Jq.lu().solve(J.leftCols<6>() * base_twist);
       for (int c = 0; c < 6; ++c) qd(leg.joints[static_cast<std::size_t>(c)]) = qd_leg(c);
     }
-    in.gyro = pose.linear().transpose() * omega;
-    in.accel = pose.linear().transpose() * Eigen::Vector3d(0, 0, kG);
+    input.gyro = pose.linear().transpose() * omega;
+    input.accel = pose.linear().transpose() * (acceleration + Eigen::Vector3d(0, 0, kG));
+  }
+  const RobotModel& model;
+  RobotData data;
+  Eigen::VectorXd q, qd;
+  Matrix6X J;
+  std::vector<Eigen::Vector3d> forces;
+  std::vector<Eigen::Isometry3d> soles;
+  std::vector<LegIk> ik;
+  EstimatorInput input;
+};
+
+TEST(FloatingBaseEstimator, BaseMovingOverFixedFeetIsTracked) {
+  // Biped: base p(t) = p0 + v t, R(t) = Rz(r t) Ry(0.05), soles fixed (no acceleration). The
+  // estimator starts at rest: its velocity converges to v, its orientation and height stay on
+  // the truth.
+  const std::string urdf = robots::bipedUrdfPath();
+  const auto model = RobotModel::fromUrdfFile(urdf);
+  const auto posture = *robots::shippedNominalPosture(urdf);
+  const Eigen::Vector3d p0(0.0, 0.0, posture.base_height), v(0.06, -0.03, 0.02);
+  const double rate = 0.15, pitch = 0.05, dt = 1e-3;
+  FixedFeetSampler s(model, posture);
+  const Eigen::Vector3d omega(0, 0, rate);
+  // The sample of time t; returns the base pose.
+  const auto sample = [&](double t) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = (Eigen::AngleAxisd(rate * t, Eigen::Vector3d::UnitZ()) *
+                     Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
+                        .toRotationMatrix();
+    pose.translation() = p0 + v * t;
+    s.sample(pose, v, omega, Eigen::Vector3d::Zero());
     return pose;
   };
 
   FloatingBaseEstimator est(model);
   sample(0.0);
-  ASSERT_EQ(est.reset(in, 0.0, p0.head<2>()), EstimatorStatus::Ok);
+  ASSERT_EQ(est.reset(s.input, 0.0, p0.head<2>()), EstimatorStatus::Ok);
   double worst_angle = 0.0;
   for (int k = 1; k <= 1500; ++k) {
     const Eigen::Isometry3d truth = sample(k * dt);
-    ASSERT_EQ(est.update(in, dt), EstimatorStatus::Ok);
+    ASSERT_EQ(est.update(s.input, dt), EstimatorStatus::Ok);
     const auto& e = est.estimate();
     worst_angle = std::max(worst_angle, e.orientation.angularDistance(Eigen::Quaterniond(truth.linear())));
     if (k == 1500) {
@@ -130,6 +144,46 @@ TEST(FloatingBaseEstimator, BaseMovingOverFixedFeetIsTracked) {
     }
   }
   EXPECT_LT(worst_angle, 1e-6);
+}
+
+TEST(FloatingBaseEstimator, ExpectedAccelerationKeepsTheTiltOfAnAcceleratingBase) {
+  // The upright base sways over fixed soles, x(t) = A sin(W t) (a walking robot's step-to-step
+  // CoM motion: A = 3 cm, 0.6 Hz, peak acceleration A W^2 = 0.43 m/s^2). The accelerometer's
+  // specific force leans by a/g: taken as the up axis, the orientation filter tilts towards it
+  // at its correction gain's rate. Given the acceleration the caller expects (here the true
+  // one), the tilt stays on the truth, and the position (whose Kalman input is the raw specific
+  // force) is tracked as well.
+  const std::string urdf = robots::bipedUrdfPath();
+  const auto model = RobotModel::fromUrdfFile(urdf);
+  const auto posture = *robots::shippedNominalPosture(urdf);
+  const double amplitude = 0.03, w = 2.0 * M_PI * 0.6, dt = 1e-3;
+  const Eigen::Vector3d p0(0.0, 0.0, posture.base_height);
+  FixedFeetSampler s(model, posture);
+  double worst[2] = {0.0, 0.0}, position_error[2] = {0.0, 0.0};
+  for (const bool expected : {false, true}) {
+    FloatingBaseEstimator est(model);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = p0;
+    s.sample(pose, Eigen::Vector3d(amplitude * w, 0, 0), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    ASSERT_EQ(est.reset(s.input, 0.0, p0.head<2>()), EstimatorStatus::Ok);
+    for (int k = 1; k <= 3000; ++k) {
+      const double t = k * dt;
+      pose.translation() = p0 + Eigen::Vector3d(amplitude * std::sin(w * t), 0, 0);
+      const Eigen::Vector3d v(amplitude * w * std::cos(w * t), 0, 0);
+      const Eigen::Vector3d a(-amplitude * w * w * std::sin(w * t), 0, 0);
+      s.sample(pose, v, Eigen::Vector3d::Zero(), a);
+      s.input.expected_acceleration = expected ? a : Eigen::Vector3d::Zero();
+      ASSERT_EQ(est.update(s.input, dt), EstimatorStatus::Ok);
+      const auto& e = est.estimate();
+      worst[expected] = std::max(worst[expected], e.orientation.angularDistance(Eigen::Quaterniond::Identity()));
+      position_error[expected] =
+          std::max(position_error[expected], (e.position - pose.translation()).norm());
+    }
+  }
+  // Without: the tilt error's amplitude is about (kappa / W) (A W^2 / g) = 5.7 mrad.
+  EXPECT_GT(worst[0], 3e-3);
+  EXPECT_LT(worst[1], 1e-9);
+  EXPECT_LT(position_error[1], 2e-3);
 }
 
 TEST(FloatingBaseEstimator, RollingRoundFeetGiveTheBaseVelocity) {
@@ -287,6 +341,10 @@ TEST(FloatingBaseEstimator, NaNOrMissingInputFailsAndKeepsTheLastGoodEstimate) {
   EXPECT_EQ(est.update(s.input, 1e-3), EstimatorStatus::Failed);
   expectUnchanged("NaN accelerometer");
   s.input.accel.x() = 0.0;
+  s.input.expected_acceleration.y() = nan;
+  EXPECT_EQ(est.update(s.input, 1e-3), EstimatorStatus::Failed);
+  expectUnchanged("NaN expected acceleration");
+  s.input.expected_acceleration.y() = 0.0;
   s.forces[1].y() = nan;
   EXPECT_EQ(est.update(s.input, 1e-3), EstimatorStatus::Failed);
   expectUnchanged("NaN foot force");
