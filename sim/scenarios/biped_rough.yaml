@@ -6,13 +6,13 @@
 # heights: an early contact stops lowering the foot, a late one keeps descending, and the foot
 # stays at the height where it found the ground for its stance. Other seeds:
 # --set terrain.rough_seed=N; other stabilizers: --set "controller.config.stabilizer={type: dcm_feedback}".
-# Status (issue 12): with seeds 1-3 both zmp_admittance and dcm_feedback walk all 10 steps;
-# dcm_feedback keeps every landing within 3.7 mm and 0.31 degrees of the plan (x-y) and the
-# final CoM within 7.6 mm; zmp_admittance within 12.8 mm and 1.8 degrees (seed 3; 4.0 mm on
-# seeds 1-2) and 15.3 mm.
+# Status (issue 12): with seeds 1-3 each generator (preview, dcm) x stabilizer (zmp_admittance,
+# dcm_feedback) walks all 10 steps, every landing within 6.2 mm and 0.53 degrees of the plan
+# (x-y) and the final CoM within 6.5 mm (biped_walk_plans.experiments.yaml, rough_1cm_seed_*).
 # Not solved: tiles under the sole edges (--set "terrain.rough_offset=[0, 0]", the footprints
-# then straddle tile edges): the sole rests on an edge and the robot tips about it; it fails
-# within 1-8 s with every stabilizer, also with the stance feet's admittance on.
+# then straddle tile edges): the sole rests on an edge and the robot tips about it; the walk
+# stops at 3.2-3.3 s with either stabilizer (seeds 1-3), at 2-10 s with the stance feet's
+# admittance on.
 name: biped_rough
 duration: 14.0
 seed: 1

@@ -36,6 +36,12 @@
 // With the dcm_feedback variants (load average 0.5, medians of 5): tick 20.2 / 20.5 us
 // (zmp_admittance), 17.1 / 15.8 us (dcm_feedback); tick_in_loop 29.4 / 29.4 / 29.9 / 30.1 us;
 // real-time factor 9.77x / 9.74x / 9.59x / 9.41x, controller 26 % of it.
+// With footholds, stance anchoring and tilt compensation (load average 0.9, medians of 5):
+// tick 12.0 / 12.0 / 13.7 / 14.0 us; tick_in_loop 30.2 / 30.0 / 30.8 / 31.1 us; real-time
+// factor 9.75x / 9.81x / 9.50x / 9.43x, controller 26 % of it. With QuickStep (15-30 sweeps,
+// warm start 0.9-1; walk-sim run sim/scenarios/biped_walk.yaml --set world.method=quickstep
+// --set world.iterations=20 --set world.warm_start=0.9) the walk runs at 15-21x but stops
+// (tracking limit) or lands 1-15 cm off the plan.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

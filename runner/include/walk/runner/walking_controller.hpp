@@ -31,6 +31,22 @@
 ///    where a foot found the ground is kept through its stance (on uneven ground a sole pushed
 ///    back to the plan's height would lift the robot or leave a foot hanging) and fades out
 ///    over the first half of its next swing; each sole starts at its own initial height;
+///  - footholds (touchdown.foothold): once a landed foot carries touchdown_force in double
+///    support, its target moves (x, y, yaw; blended in over foothold_blend) to where it stands
+///    relative to the other stance foot's target, from the encoders alone: T_k = T_o (S_o^-1 S_k)
+///    with S the estimated sole poses, whose relative transform does not depend on the
+///    estimated base. The servos' landing error of a step then stays that step's: it is not
+///    pressed out of the legs in double support (which made the trailing foot slip as it
+///    unloaded) nor carried into the next steps. The correction fades over the first half of
+///    the foot's next swing, which lands on the plan;
+///  - stance anchoring (stance_anchor): each tick the observed state is moved horizontally by
+///    the mean offset from the estimated stance soles (in contact, foothold measured) to their
+///    targets (StateObserver::translate), after the step adaptation layer; the stabilizer sees
+///    the CoM, DCM and ZMP relative to the feet it commands, free of the odometry's drift;
+///  - tilt compensation (tilt_compensation): the reference's LIPM acceleration g / z_c (c - p)
+///    is the orientation filter's expected acceleration of the next tick
+///    (EstimatorInput::expected_acceleration), so the step-to-step CoM acceleration is not
+///    taken for a tilt of the base;
 ///  - base target: upright, the mean heading of the two sole targets;
 ///  - joint velocity references: the rate of the IK solution, (q_k - q_k-1) / dt;
 ///  - feed-forward torques tau = g_q - sum J_q^T w of the measured (filtered) wrenches of the
