@@ -423,7 +423,10 @@ TEST(ConfigNode, NullValuesAndEmptyDocuments) {
 }
 
 TEST(ConfigNode, LoadsFromAFile) {
-  const auto path = std::filesystem::temp_directory_path() / "walk_test_config_node.yaml";
+  // In this build tree (not /tmp, which another build tree's run of this test would share).
+  const auto dir = std::filesystem::path(WALK_BINARY_DIR) / "test_config_node";
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "loads_from_a_file.yaml";
   {
     std::ofstream out(path);
     out << kPlan;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <random>
@@ -297,7 +298,10 @@ TEST(ConfigWriter, MisuseIsALogicError) {
 TEST(ConfigWriter, SaveWritesAFileAndReportsUnwritablePaths) {
   ConfigWriter w;
   w.write("mass", 9.0);
-  const std::string path = ::testing::TempDir() + "walk_test_config_writer.yaml";
+  // In this build tree (not /tmp, which another build tree's run of this test would share).
+  const auto dir = std::filesystem::path(WALK_BINARY_DIR) / "test_config_writer";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "save.yaml").string();
   w.save(path);
   EXPECT_EQ(ConfigFile::load(path).root().required<double>("mass"), 9.0);
   try {

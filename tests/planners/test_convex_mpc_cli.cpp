@@ -32,9 +32,16 @@ const char* kProblem = R"({
   "gait": {"name": "trot", "phase": 7}
 })";
 
+// The scratch folder of the running test: ctest runs the tests of this file in parallel
+// processes, so no two tests share a file.
+std::string scratch() {
+  return std::string(WALK_BINARY_DIR) + "/test_convex_mpc_cli/" +
+         ::testing::UnitTest::GetInstance()->current_test_info()->name();
+}
+
 int runProgram(const std::string& input_text, const std::string& tag, std::string& out,
                std::string& err) {
-  const std::string dir = std::string(WALK_BINARY_DIR) + "/test_convex_mpc_cli";
+  const std::string dir = scratch();
   std::filesystem::create_directories(dir);
   const std::string in = dir + "/" + tag + ".json", o = dir + "/" + tag + ".out.json",
                     e = dir + "/" + tag + ".err";
@@ -87,18 +94,12 @@ TEST(WalkMpcCli, ErrorsNameTheKey) {
     const std::string tag = "bad" + std::to_string(i++);
     EXPECT_EQ(runProgram(text, tag, out, err), 1) << b.key;
     EXPECT_NE(err.find(b.key), std::string::npos) << err;
-    EXPECT_NE(err.find("test_convex_mpc_cli/" + tag + ".json"), std::string::npos) << err;
+    EXPECT_NE(err.find("ErrorsNameTheKey/" + tag + ".json"), std::string::npos) << err;
   }
 }
 
-std::string scratch() { return std::string(WALK_BINARY_DIR) + "/test_convex_mpc_cli"; }
-
-// Captured output goes to a folder of the running test: ctest runs the tests of this file in
-// parallel processes, and a shared stdout file would be truncated under another test's reader.
 walk::test::ProgramOutput runArgs(const std::string& args) {
-  return walk::test::runCommand(
-      kProgram + " " + args,
-      scratch() + "/args/" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  return walk::test::runCommand(kProgram + " " + args, scratch() + "/args");
 }
 
 std::string writeInput(const std::string& tag, const std::string& text) {
