@@ -96,6 +96,10 @@ void validate(const TerrainConfig& c) {
               "a number in [0, 1e4] m", c.rough_amplitude);
       require(c.rough_extent / c.rough_cell <= 400, "rough_extent / rough_cell",
               "at most 400 cells per side", c.rough_extent / c.rough_cell);
+      require(coordinate(c.rough_offset.x()), "rough_offset[0]", "a number within +-1e4 m",
+              c.rough_offset.x());
+      require(coordinate(c.rough_offset.y()), "rough_offset[1]", "a number within +-1e4 m",
+              c.rough_offset.y());
       break;
     case TerrainType::Ramp:
       require(coordinate(c.ramp_start), "ramp_start", "a number within +-1e4 m", c.ramp_start);

@@ -249,6 +249,16 @@ TEST(World, InvalidConfigNamesTheField) {
   } catch (const walk::Error& e) {
     EXPECT_NE(std::string(e.what()).find("terrain.ramp_angle"), std::string::npos) << e.what();
   }
+  // A TerrainConfig built in code is checked as a scenario's is: a NaN grid offset is named.
+  config = WorldConfig{};
+  config.terrain.type = TerrainType::Rough;
+  config.terrain.rough_offset = Eigen::Vector2d(0.0, std::nan(""));
+  try {
+    World world(config);
+    FAIL() << "no error";
+  } catch (const walk::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("terrain.rough_offset[1]"), std::string::npos) << e.what();
+  }
 }
 
 // Final state of a dropped box, sliding with an initial velocity (exercises friction).
