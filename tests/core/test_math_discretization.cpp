@@ -23,6 +23,7 @@ inline void eigenAssertFailed() { ++eigen_assert_failures; }
 
 #include "walk/core/math/discretization.hpp"
 #include "walk/core/math/matrix_exponential.hpp"
+#include "support/rk4.hpp"
 
 namespace {
 
@@ -93,17 +94,8 @@ TEST(MatrixExponential, RejectsNonFiniteAndBadSizes) {
 Eigen::VectorXd integrateRk4(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                              const Eigen::VectorXd& x0, const Eigen::VectorXd& u, double T,
                              int steps) {
-  const double h = T / steps;
-  Eigen::VectorXd x = x0;
-  auto f = [&](const Eigen::VectorXd& y) -> Eigen::VectorXd { return A * y + B * u; };
-  for (int i = 0; i < steps; ++i) {
-    const Eigen::VectorXd k1 = f(x);
-    const Eigen::VectorXd k2 = f(x + 0.5 * h * k1);
-    const Eigen::VectorXd k3 = f(x + 0.5 * h * k2);
-    const Eigen::VectorXd k4 = f(x + h * k3);
-    x += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
-  }
-  return x;
+  auto f = [&](const Eigen::VectorXd& y, double) -> Eigen::VectorXd { return A * y + B * u; };
+  return walk::test::rk4(f, x0, 0.0, T, steps);
 }
 
 TEST(ExactDiscretization, MatchesFineRk4Integration) {

@@ -9,6 +9,7 @@
 #include "walk/core/error.hpp"
 #include "walk/models/cmp_model.hpp"
 #include "walk/models/lipm.hpp"
+#include "support/rk4.hpp"
 
 namespace {
 
@@ -55,11 +56,8 @@ TEST(CmpModel, HipTorqueCapturesBeyondTheZmpBound) {
   const CmpModel model({mass, g});
   const double v0 = 1.3 * d * w;  // beyond the ankle-strategy bound
   auto simulate = [&](bool use_hip) {
-    double x = 0.0, v = v0;
-    const double h = 1e-3;
-    const double capture = x + v / w;  // constant cmp target
-    auto acc = [&](double xx, double vv) {
-      (void)vv;
+    const double capture = v0 / w;  // constant cmp target (from x = 0)
+    auto acc = [&](double xx) {
       const double p = d;  // ZMP at the front edge, the most the ankle can do
       const double tau =
           use_hip ? model.hipTorque(Eigen::Vector2d(p, 0), Eigen::Vector2d(capture, 0), 0.0).x()
@@ -69,15 +67,11 @@ TEST(CmpModel, HipTorqueCapturesBeyondTheZmpBound) {
                         Eigen::Vector2d(tau, 0))
           .x();
     };
-    for (int i = 0; i < 4000; ++i) {
-      const double k1x = v, k1v = acc(x, v);
-      const double k2x = v + h / 2 * k1v, k2v = acc(x + h / 2 * k1x, v + h / 2 * k1v);
-      const double k3x = v + h / 2 * k2v, k3v = acc(x + h / 2 * k2x, v + h / 2 * k2v);
-      const double k4x = v + h * k3v, k4v = acc(x + h * k3x, v + h * k3v);
-      x += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
-      v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-    }
-    return v;
+    // The state y = (x, v).
+    auto f = [&](const Eigen::Vector2d &y, double) {
+      return Eigen::Vector2d(y(1), acc(y(0)));
+    };
+    return walk::test::rk4(f, Eigen::Vector2d(0.0, v0), 0.0, 4.0, 4000)(1);  // 4 s at 1 ms
   };
   EXPECT_GT(simulate(false), v0);                  // diverges: not capturable with the ZMP alone
   EXPECT_LT(std::abs(simulate(true)), 1e-3 * v0);  // comes to rest over the CMP

@@ -6,6 +6,7 @@
 
 #include "walk/models/dcm_model.hpp"
 #include "walk/models/lipm.hpp"
+#include "support/rk4.hpp"
 
 namespace {
 
@@ -75,19 +76,9 @@ TEST(DcmModel, ComStepEqualsIntegration) {
   const Eigen::Vector2d a(0.05, 0.02);
   const Eigen::Vector2d b(0.09, -0.04);
   for (double dt : {0.001, 0.005, 0.05}) {
-    const int n = 2000;
-    const double h = dt / n;
-    Eigen::Vector2d x = x0;
     auto xi = [&](double t) { return Eigen::Vector2d(a + (b - a) * (t / dt)); };
     auto f = [&](const Eigen::Vector2d &y, double t) { return model.comVelocity(y, xi(t)); };
-    for (int i = 0; i < n; ++i) {
-      const double t = i * h;
-      const Eigen::Vector2d k1 = f(x, t);
-      const Eigen::Vector2d k2 = f(x + h / 2 * k1, t + h / 2);
-      const Eigen::Vector2d k3 = f(x + h / 2 * k2, t + h / 2);
-      const Eigen::Vector2d k4 = f(x + h * k3, t + h);
-      x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-    }
+    const Eigen::Vector2d x = walk::test::rk4(f, x0, 0.0, dt, 2000);
     EXPECT_LT((model.comStep(x0, a, b, dt) - x).norm(), 1e-13) << dt;
   }
 }

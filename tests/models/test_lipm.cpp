@@ -8,6 +8,7 @@
 
 #include "walk/core/error.hpp"
 #include "walk/models/lipm.hpp"
+#include "support/rk4.hpp"
 
 namespace {
 
@@ -16,29 +17,19 @@ using walk::LipmState;
 
 // Classical RK4 on xdd = w^2 (x - p), an integration independent of the closed
 // form.
+// The state y = (position, velocity).
 LipmState integrateRk4(const Lipm &lipm, LipmState s, const Eigen::Vector2d &p, double t,
                        int steps) {
-  const double h = t / steps;
-  auto f = [&](const LipmState &y) {
-    LipmState d;
-    d.position = y.velocity;
-    d.velocity = lipm.acceleration(y.position, p);
+  auto f = [&](const Eigen::Vector4d &y, double) {
+    Eigen::Vector4d d;
+    d << y.tail<2>(), lipm.acceleration(y.head<2>(), p);
     return d;
   };
-  auto add = [](const LipmState &a, const LipmState &b, double k) {
-    LipmState r;
-    r.position = a.position + k * b.position;
-    r.velocity = a.velocity + k * b.velocity;
-    return r;
-  };
-  for (int i = 0; i < steps; ++i) {
-    const LipmState k1 = f(s);
-    const LipmState k2 = f(add(s, k1, h / 2));
-    const LipmState k3 = f(add(s, k2, h / 2));
-    const LipmState k4 = f(add(s, k3, h));
-    s.position += h / 6 * (k1.position + 2 * k2.position + 2 * k3.position + k4.position);
-    s.velocity += h / 6 * (k1.velocity + 2 * k2.velocity + 2 * k3.velocity + k4.velocity);
-  }
+  Eigen::Vector4d y;
+  y << s.position, s.velocity;
+  y = walk::test::rk4(f, y, 0.0, t, steps);
+  s.position = y.head<2>();
+  s.velocity = y.tail<2>();
   return s;
 }
 

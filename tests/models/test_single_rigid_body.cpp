@@ -11,6 +11,7 @@
 #include <walk/core/error.hpp>
 #include <walk/core/robot/robot_model.hpp>
 #include <walk/models/single_rigid_body.hpp>
+#include "support/rk4.hpp"
 
 namespace {
 
@@ -37,16 +38,10 @@ TEST(SingleRigidBody, DiscretisationMatchesFineIntegration) {
   x0 << 0.05, -0.03, yaw, 0.1, -0.2, 0.3, 0.4, -0.5, 0.6, 0.5, 0.1, -0.2, -9.81;
   Eigen::Matrix<double, 12, 1> u;
   u << 5, -3, 30, -4, 2, 25, 3, 3, 20, -2, -1, 28;
-  SingleRigidBody::StateVector x = x0;
-  const int steps = 2000;
-  const double h = dt / steps;
-  auto f = [&](const SingleRigidBody::StateVector& s) -> SingleRigidBody::StateVector {
+  auto f = [&](const SingleRigidBody::StateVector& s, double) -> SingleRigidBody::StateVector {
     return Ac * s + Bc * u;
   };
-  for (int k = 0; k < steps; ++k) {
-    const auto k1 = f(x), k2 = f(x + 0.5 * h * k1), k3 = f(x + 0.5 * h * k2), k4 = f(x + h * k3);
-    x += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
-  }
+  const SingleRigidBody::StateVector x = walk::test::rk4(f, x0, 0.0, dt, 2000);
   const SingleRigidBody::StateVector xd = Ad * x0 + Bd * u;
   EXPECT_LT((xd - x).norm(), 1e-10 * (1.0 + x.norm()));
 

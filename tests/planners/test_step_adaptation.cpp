@@ -12,6 +12,7 @@
 
 // Heap allocations of the whole process (malloc interposed), so that Eigen's are seen too.
 #include "support/allocation_counter.hpp"
+#include "support/rk4.hpp"
 
 namespace {
 
@@ -24,18 +25,16 @@ using walk::StepAdaptationStatus;
 // RK4 on xdd = w^2 (x - p) with constant p, independent of the closed forms.
 LipmState simulate(const walk::Lipm& lipm, LipmState s, const Eigen::Vector2d& p, double t) {
   const int steps = static_cast<int>(std::ceil(t / 1e-3));
-  const double h = t / steps;
-  for (int i = 0; i < steps; ++i) {
-    const Eigen::Vector2d k1x = s.velocity, k1v = lipm.acceleration(s.position, p);
-    const Eigen::Vector2d k2x = s.velocity + h / 2 * k1v,
-                          k2v = lipm.acceleration(s.position + h / 2 * k1x, p);
-    const Eigen::Vector2d k3x = s.velocity + h / 2 * k2v,
-                          k3v = lipm.acceleration(s.position + h / 2 * k2x, p);
-    const Eigen::Vector2d k4x = s.velocity + h * k3v,
-                          k4v = lipm.acceleration(s.position + h * k3x, p);
-    s.position += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
-    s.velocity += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-  }
+  auto f = [&](const Eigen::Vector4d& y, double) {
+    Eigen::Vector4d d;
+    d << y.tail<2>(), lipm.acceleration(y.head<2>(), p);
+    return d;
+  };
+  Eigen::Vector4d y;
+  y << s.position, s.velocity;
+  y = walk::test::rk4(f, y, 0.0, t, steps);
+  s.position = y.head<2>();
+  s.velocity = y.tail<2>();
   return s;
 }
 

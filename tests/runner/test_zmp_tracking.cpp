@@ -17,6 +17,7 @@
 //   loading, and no allocation in comTarget().
 #include "support/allocation_counter.hpp"
 #include "support/error_of.hpp"
+#include "support/rk4.hpp"
 
 #include <gtest/gtest.h>
 
@@ -129,23 +130,16 @@ std::vector<double> odeSolution(double k_x, double k_p, double k, double w, doub
   const double a = k_p / (w * w);
   const double damping = 1.0 + k_p * (1.0 + k / w) / w;
   const double stiffness = k_x + k_p * k / w;
-  auto f = [&](const Eigen::Vector2d& y) {
+  auto f = [&](const Eigen::Vector2d& y, double) {
     return Eigen::Vector2d(y(1), -(damping * y(1) + stiffness * y(0)) / a);
   };
   const int sub = 20;
-  const double h = dt / sub;
   Eigen::Vector2d y(1.0, 0.0);
   std::vector<double> u;
   u.reserve(static_cast<std::size_t>(n) + 1);
   u.push_back(y(0));
   for (int i = 0; i < n; ++i) {
-    for (int s = 0; s < sub; ++s) {
-      const Eigen::Vector2d k1 = f(y);
-      const Eigen::Vector2d k2 = f(y + 0.5 * h * k1);
-      const Eigen::Vector2d k3 = f(y + 0.5 * h * k2);
-      const Eigen::Vector2d k4 = f(y + h * k3);
-      y += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-    }
+    y = walk::test::rk4(f, y, i * dt, dt, sub);
     u.push_back(y(0));
   }
   return u;
