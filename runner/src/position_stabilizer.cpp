@@ -46,20 +46,29 @@ Eigen::Vector2d trunkInertia(const RobotModel& model, const Eigen::VectorXd& q,
 
 }  // namespace
 
+std::unique_ptr<ZmpAdmittance> makeZmpAdmittance(ZmpAdmittanceConfig config, double com_height,
+                                                 double gravity, double control_period,
+                                                 const std::string& key) {
+  config.com_height = com_height;
+  config.gravity = gravity;
+  config.control_period = control_period;
+  try {
+    return std::make_unique<ZmpAdmittance>(config);
+  } catch (const Error& e) {
+    throw Error(key + ": " + e.what());
+  }
+}
+
 std::unique_ptr<Stabilizer> makePositionStabilizer(const PositionStabilizerConfig& config,
                                                    const RobotModel& model,
                                                    const Eigen::VectorXd& q,
                                                    const Eigen::Isometry3d& base,
                                                    double com_height, double gravity,
                                                    double control_period, const std::string& key) {
+  if (config.type == "zmp_admittance") {
+    return makeZmpAdmittance(config.zmp_admittance, com_height, gravity, control_period, key);
+  }
   try {
-    if (config.type == "zmp_admittance") {
-      ZmpAdmittanceConfig c = config.zmp_admittance;
-      c.com_height = com_height;
-      c.gravity = gravity;
-      c.control_period = control_period;
-      return std::make_unique<ZmpAdmittance>(c);
-    }
     if (config.type == "dcm_feedback") {
       DcmFeedbackConfig c = config.dcm_feedback;
       c.com_height = com_height;

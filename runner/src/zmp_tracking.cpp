@@ -20,17 +20,10 @@ ZmpTracking::ZmpTracking(const ZmpTrackingConfig& config, double lipm_max_offset
     : lipm_(lipm_max_offset) {
   if (!config.admittance) return;
   ZmpAdmittanceConfig c;
-  c.com_height = com_height;
-  c.gravity = gravity;
-  c.control_period = control_period;
   c.k_x = config.k_x;
   c.k_p = config.k_p;
   c.max_com_offset = config.max_com_offset;
-  try {
-    admittance_ = std::make_unique<ZmpAdmittance>(c);
-  } catch (const Error& e) {
-    throw Error(key + ": " + e.what());
-  }
+  admittance_ = makeZmpAdmittance(c, com_height, gravity, control_period, key);
 }
 
 void ZmpTracking::reset(const Eigen::Vector2d& c) {

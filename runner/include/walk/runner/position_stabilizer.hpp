@@ -56,6 +56,13 @@ std::unique_ptr<Stabilizer> makePositionStabilizer(const PositionStabilizerConfi
                                                    double com_height, double gravity,
                                                    double control_period, const std::string& key);
 
+/// A ZmpAdmittance of `config` with the robot's CoM height above the soles, gravity and
+/// control period filled in. Throws walk::Error prefixed with `key` for gains that break
+/// Choi's condition.
+std::unique_ptr<ZmpAdmittance> makeZmpAdmittance(ZmpAdmittanceConfig config, double com_height,
+                                                 double gravity, double control_period,
+                                                 const std::string& key);
+
 /// The LIPM CoM target (see the file comment). Allocation-free.
 class LipmComTarget {
  public:
