@@ -8,29 +8,17 @@
 
 #include "walk/core/error.hpp"
 #include "walk/models/lipm.hpp"
-#include "support/rk4.hpp"
+#include "support/lipm_rk4.hpp"
 
 namespace {
 
 using walk::Lipm;
 using walk::LipmState;
 
-// Classical RK4 on xdd = w^2 (x - p), an integration independent of the closed
-// form.
-// The state y = (position, velocity).
+// RK4 on xdd = w^2 (x - p), an integration independent of the closed form.
 LipmState integrateRk4(const Lipm &lipm, LipmState s, const Eigen::Vector2d &p, double t,
                        int steps) {
-  auto f = [&](const Eigen::Vector4d &y, double) {
-    Eigen::Vector4d d;
-    d << y.tail<2>(), lipm.acceleration(y.head<2>(), p);
-    return d;
-  };
-  Eigen::Vector4d y;
-  y << s.position, s.velocity;
-  y = walk::test::rk4(f, y, 0.0, t, steps);
-  s.position = y.head<2>();
-  s.velocity = y.tail<2>();
-  return s;
+  return walk::test::integrateLipm(lipm, s, p, t, steps);
 }
 
 TEST(Lipm, OmegaIsSqrtGravityOverHeight) {

@@ -12,7 +12,7 @@
 
 // Heap allocations of the whole process (malloc interposed), so that Eigen's are seen too.
 #include "support/allocation_counter.hpp"
-#include "support/rk4.hpp"
+#include "support/lipm_rk4.hpp"
 
 namespace {
 
@@ -22,20 +22,9 @@ using walk::StanceFoot;
 using walk::StepAdaptation;
 using walk::StepAdaptationStatus;
 
-// RK4 on xdd = w^2 (x - p) with constant p, independent of the closed forms.
+// RK4 on xdd = w^2 (x - p) with constant p (1 ms steps), independent of the closed forms.
 LipmState simulate(const walk::Lipm& lipm, LipmState s, const Eigen::Vector2d& p, double t) {
-  const int steps = static_cast<int>(std::ceil(t / 1e-3));
-  auto f = [&](const Eigen::Vector4d& y, double) {
-    Eigen::Vector4d d;
-    d << y.tail<2>(), lipm.acceleration(y.head<2>(), p);
-    return d;
-  };
-  Eigen::Vector4d y;
-  y << s.position, s.velocity;
-  y = walk::test::rk4(f, y, 0.0, t, steps);
-  s.position = y.head<2>();
-  s.velocity = y.tail<2>();
-  return s;
+  return walk::test::integrateLipm(lipm, s, p, t, static_cast<int>(std::ceil(t / 1e-3)));
 }
 
 bool inSole(const CapturePoint& cp, const StanceFoot& foot, const Eigen::Vector2d& p) {
