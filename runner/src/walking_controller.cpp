@@ -254,8 +254,14 @@ std::optional<Eigen::Vector2d> WalkingController::anchorOffset(const ObservedSta
 void WalkingController::anchorFootholds(const ObservedState& s) {
   for (std::size_t k = 0; k < 2; ++k) {
     const std::size_t o = 1 - k;
-    const bool double_support = swing_fraction_[k] < 0.0 && swing_fraction_[o] < 0.0;
-    if (anchored_[k] || !anchored_[o] || !double_support) continue;
+    if (anchored_[k] || swing_fraction_[k] >= 0.0) continue;
+    if (swing_fraction_[o] >= 0.0) {
+      // In single support without a measured foothold (the foot took no load before the other
+      // lifted off): its target stands as its foothold, so that the next landing is measured.
+      if (s.feet[k].in_contact) anchored_[k] = true;
+      continue;
+    }
+    if (!anchored_[o]) continue;
     if (!(s.feet[k].wrench.force.z() > config_.touchdown_force) || !s.feet[o].in_contact) continue;
     // The landed sole relative to the other stance sole, from the encoders alone.
     const Eigen::Isometry3d relative = s.soles[o].inverse() * s.soles[k];
