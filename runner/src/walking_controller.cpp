@@ -255,9 +255,10 @@ void WalkingController::anchorFootholds(const ObservedState& s) {
   for (std::size_t k = 0; k < 2; ++k) {
     const std::size_t o = 1 - k;
     if (anchored_[k] || swing_fraction_[k] >= 0.0) continue;
-    if (swing_fraction_[o] >= 0.0) {
-      // In single support without a measured foothold (the foot took no load before the other
-      // lifted off): its target stands as its foothold, so that the next landing is measured.
+    if (!config_.touchdown_foothold || swing_fraction_[o] >= 0.0) {
+      // Footholds off, or single support without a measured foothold (the foot took no load
+      // before the other lifted off): its target stands as its foothold (for stance_anchor,
+      // and so that the next landing is measured against it).
       if (s.feet[k].in_contact) anchored_[k] = true;
       continue;
     }
@@ -352,7 +353,7 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
   if (feet_admittance_) {
     feet_admittance_->update(output_.zmp, s.feet, s.soles, sole_size_, 2, dt_);
   }
-  if (config_.touchdown_foothold) anchorFootholds(s);
+  anchorFootholds(s);
   for (int i = 0; i < 2; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const bool loaded = s.feet[k].wrench.force.z() > config_.touchdown_force;

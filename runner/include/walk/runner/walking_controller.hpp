@@ -202,7 +202,8 @@ class WalkingController final : public sim::Controller {
   // Pattern sample interpolation at time t: fills input_.reference, sole_targets_, support_.
   void sampleReference(double t);
   // Measures the foothold correction of a foot loaded in double support (touchdown.foothold);
-  // a stance foot still unmeasured in single support keeps its target as its foothold.
+  // a stance foot in contact keeps its target as its foothold when footholds are off, or when
+  // it is still unmeasured in single support.
   void anchorFootholds(const ObservedState& s);
   // Mean offset from the estimated stance soles (in contact, foothold measured) to their
   // targets; none when no such foot (stance_anchor).
