@@ -162,8 +162,8 @@ struct WalkingConfig {
   /// Stance anchoring (key stance_anchor): the observed state is moved horizontally, each
   /// tick, by the mean offset from the estimated stance soles to their targets (feet in
   /// contact whose foothold is measured), so that the stabilizer sees the CoM, DCM and ZMP
-  /// relative to the feet it commands. Without it the odometry's drift (slips, about 1-4 mm
-  /// a step) moves the CoM away from the feet by as much.
+  /// relative to the feet it commands. Without it the estimator's horizontal drift (about
+  /// 4 cm over the 8 steps of 0.3 m) moves the CoM away from the feet by as much.
   bool stance_anchor = true;
   /// Tilt compensation (key tilt_compensation): the pattern's CoM acceleration of the last
   /// tick, g / z_c (c - p) horizontally (LIPM), is given to the orientation filter as the
