@@ -14,7 +14,10 @@ foreach(component core models planners stabilizers sim runner)
     target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${exe} PRIVATE
       WALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" WALK_BINARY_DIR="${PROJECT_BINARY_DIR}")
-    gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${component})
+    # Prefixed with the executable: a test compiled into two executables (the QP suites with
+    # and without the generic kernels) gets two distinct names.
+    gtest_discover_tests(${exe} TEST_PREFIX "${exe}." DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS ${component})
   endforeach()
 endforeach()
 
