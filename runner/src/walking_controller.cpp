@@ -238,6 +238,10 @@ void shiftPlanar(Eigen::Isometry3d& target, const Eigen::Vector3d& offset) {
 
 }  // namespace
 
+bool WalkingController::touchedDown(const ObservedState& s, std::size_t k) const {
+  return s.feet[k].wrench.force.z() > config_.touchdown_force;
+}
+
 std::optional<Eigen::Vector2d> WalkingController::anchorOffset(const ObservedState& s) const {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   int n = 0;
@@ -263,7 +267,7 @@ void WalkingController::anchorFootholds(const ObservedState& s) {
       continue;
     }
     if (!anchored_[o]) continue;
-    if (!(s.feet[k].wrench.force.z() > config_.touchdown_force) || !s.feet[o].in_contact) continue;
+    if (!touchedDown(s, k) || !s.feet[o].in_contact) continue;
     // The landed sole relative to the other stance sole, from the encoders alone.
     const Eigen::Isometry3d relative = s.soles[o].inverse() * s.soles[k];
     Eigen::Isometry3d other = sole_targets_[o];
@@ -356,7 +360,7 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
   anchorFootholds(s);
   for (int i = 0; i < 2; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const bool loaded = s.feet[k].wrench.force.z() > config_.touchdown_force;
+    const bool loaded = touchedDown(s, k);
     Eigen::Isometry3d target = sole_targets_[k];
     const double height = target.translation().z() - ground_;
     if (swing_fraction_[k] >= 0.0) {
@@ -366,9 +370,11 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
         liftoff_foothold_[k] = foothold_offset_[k];
         anchored_[k] = false;
       }
-      foothold_offset_[k] = liftoff_foothold_[k] * std::max(0.0, 1.0 - 2.0 * swing_fraction_[k]);
+      const double fade = std::max(0.0, 1.0 - 2.0 * swing_fraction_[k]);
+      foothold_offset_[k] = liftoff_foothold_[k] * fade;
+      // Until the landing is measured, the stance blend below holds the faded offset (0).
       foothold_goal_[k] = foothold_offset_[k];
-      double z = height + liftoff_offset_[k] * std::max(0.0, 1.0 - 2.0 * swing_fraction_[k]);
+      double z = height + liftoff_offset_[k] * fade;
       // Early contact in the second half of the swing: do not push the foot into the floor.
       if (swing_fraction_[k] > 0.5 && loaded && !holding_[k]) {
         holding_[k] = true;

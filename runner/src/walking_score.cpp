@@ -69,29 +69,25 @@ void WalkingScore::observe(double t, const Eigen::Isometry3d& right, const Eigen
   }
 }
 
+namespace {
+
+// The largest of one error field over the footprints (0 with none).
+double largest(const std::vector<FootprintError>& footprints, double FootprintError::*field) {
+  double m = 0.0;
+  for (const auto& f : footprints) m = std::max(m, f.*field);
+  return m;
+}
+
+}  // namespace
+
 double WalkingScore::maxPositionError() const {
-  double m = 0.0;
-  for (const auto& f : footprints_) m = std::max(m, f.position);
-  return m;
+  return largest(footprints_, &FootprintError::position);
 }
-
-double WalkingScore::maxYawError() const {
-  double m = 0.0;
-  for (const auto& f : footprints_) m = std::max(m, f.yaw);
-  return m;
-}
-
+double WalkingScore::maxYawError() const { return largest(footprints_, &FootprintError::yaw); }
 double WalkingScore::maxHeightError() const {
-  double m = 0.0;
-  for (const auto& f : footprints_) m = std::max(m, f.height);
-  return m;
+  return largest(footprints_, &FootprintError::height);
 }
-
-double WalkingScore::maxPitchError() const {
-  double m = 0.0;
-  for (const auto& f : footprints_) m = std::max(m, f.pitch);
-  return m;
-}
+double WalkingScore::maxPitchError() const { return largest(footprints_, &FootprintError::pitch); }
 
 double WalkingScore::finalComError(const Eigen::Vector3d& com) const {
   const Eigen::Vector2d mid = 0.5 * (schedule_.finalFoot(0).position + schedule_.finalFoot(1).position);

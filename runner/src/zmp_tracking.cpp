@@ -1,7 +1,6 @@
 #include "walk/runner/zmp_tracking.hpp"
 
 #include "walk/core/config/config_node.hpp"
-#include "walk/core/error.hpp"
 #include "walk/stabilizers/zmp_admittance.hpp"
 
 namespace walk::runner {

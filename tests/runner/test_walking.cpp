@@ -20,6 +20,7 @@
 #include "runner/walking_test_support.hpp"
 #include "sim/sim_test_support.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/error_of.hpp"
 #include "walk/core/error.hpp"
 #include "walk/runner/controllers.hpp"
 #include "walk/runner/walking_controller.hpp"
@@ -152,47 +153,35 @@ TEST(Walking, NonFiniteSensorValueFailsWithTheLastCommand) {
   EXPECT_TRUE(command.tau.allFinite() && command.qd.allFinite());
 }
 
+// The scenario with `overrides`, loaded and its controller reset in a simulation.
+void build(std::vector<std::string> overrides) {
+  sim::Scenario sc = scenario(std::move(overrides));
+  sim::Simulation sim(sc.setup, std::move(sc.controller));
+}
+
 TEST(Walking, BadPlanIsAnErrorNamingIt) {
-  try {
-    sim::Scenario sc = scenario({"controller.config.plan=no_such_plan.yaml"});
-    sim::Simulation sim(sc.setup, std::move(sc.controller));
-    FAIL() << "accepted a missing plan";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("no_such_plan.yaml"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("controller.config.plan"), std::string::npos) << e.what();
-  }
-  try {
-    scenario({"controller.config.generator=spline"});
-    FAIL() << "accepted an unknown generator";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("generator"), std::string::npos) << e.what();
-  }
+  const std::string missing =
+      walk::test::errorOf([] { build({"controller.config.plan=no_such_plan.yaml"}); });
+  EXPECT_CONTAINS(missing, "no_such_plan.yaml");
+  EXPECT_CONTAINS(missing, "controller.config.plan");
+  EXPECT_CONTAINS(walk::test::errorOf([] { scenario({"controller.config.generator=spline"}); }),
+                  "generator");
 }
 
 TEST(Walking, ZmpTrackingConfigIsStrict) {
-  try {
-    scenario({"controller.config.zmp_tracking={k_z: 1.0}"});
-    FAIL() << "accepted an unknown key";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("k_z"), std::string::npos) << e.what();
-  }
-  try {
-    scenario({"controller.config.zmp_tracking={type: spring}"});
-    FAIL() << "accepted an unknown type";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("spring"), std::string::npos) << e.what();
-  }
+  EXPECT_CONTAINS(
+      walk::test::errorOf([] { scenario({"controller.config.zmp_tracking={k_z: 1.0}"}); }),
+      "k_z");
+  EXPECT_CONTAINS(
+      walk::test::errorOf([] { scenario({"controller.config.zmp_tracking={type: spring}"}); }),
+      "spring");
   // Choi's condition K_X > w > K_P (w = 3.5 1/s here) is checked when the controller is built.
-  try {
-    sim::Scenario sc = scenario({"controller.config.stabilizer={type: dcm_feedback}",
-                                 "controller.config.zmp_tracking={k_x: 2.0}"});
-    sim::Simulation sim(sc.setup, std::move(sc.controller));
-    FAIL() << "accepted k_x < omega";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("controller.config.zmp_tracking"), std::string::npos)
-        << e.what();
-    EXPECT_NE(std::string(e.what()).find("k_x"), std::string::npos) << e.what();
-  }
+  const std::string choi = walk::test::errorOf([] {
+    build({"controller.config.stabilizer={type: dcm_feedback}",
+           "controller.config.zmp_tracking={k_x: 2.0}"});
+  });
+  EXPECT_CONTAINS(choi, "controller.config.zmp_tracking");
+  EXPECT_CONTAINS(choi, "k_x");
 }
 
 }  // namespace

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "runner/walking_test_support.hpp"
-#include "walk/core/error.hpp"
 #include "sim/sim_test_support.hpp"
+#include "support/error_of.hpp"
 #include "walk/runner/controllers.hpp"
 #include "walk/runner/walking_score.hpp"
 #include "walk/sim/scenario.hpp"
@@ -85,12 +85,7 @@ TEST(WalkingFootholds, KeysAreCheckedNamingThem) {
     const std::string key = bad.substr(std::string("controller.config.").size(),
                                        bad.find('=') - std::string("controller.config.").size());
     const std::string leaf = key.substr(key.rfind('.') + 1);
-    try {
-      load(bad);
-      ADD_FAILURE() << "accepted " << bad;
-    } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find(leaf), std::string::npos) << bad << ": " << e.what();
-    }
+    EXPECT_CONTAINS(walk::test::errorOf([&] { load(bad); }), leaf) << bad;
   }
 }
 

@@ -32,11 +32,15 @@ const std::string kScenario = std::string(WALK_SOURCE_DIR) + "/sim/scenarios/bip
 // 4 steps: 1.6 s initial double support, 4 x (0.8 + 0.2) s, 0.2 s final transfer, 1 s standing.
 constexpr double kFourStepDuration = 1.6 + 4 * 1.0 + 0.2 + 1.0;
 
+// The first 4 steps of a scenario's plan, with `extra` overrides.
+sim::Scenario fourSteps(const std::string& path, std::vector<std::string> extra = {"log.rate=100"}) {
+  extra.push_back("controller.config.steps=4");
+  extra.push_back("duration=" + std::to_string(kFourStepDuration));
+  return sim::loadScenario(path, controllerRegistry(), &sim::test::shippedPosture, extra);
+}
+
 TEST(WalkingStairs, ClimbsTwoTreadsOfFiveCentimetres) {
-  sim::Scenario sc =
-      sim::loadScenario(kScenario, controllerRegistry(), &sim::test::shippedPosture,
-                        {"controller.config.steps=4", "duration=" + std::to_string(kFourStepDuration),
-                         "log.rate=100"});
+  sim::Scenario sc = fourSteps(kScenario);
   sim::Simulation sim(sc.setup, std::move(sc.controller));
   const auto& walker = dynamic_cast<const WalkingController&>(sim.controller());
   // The plan carries the heights: 5 cm per tread, two feet per tread.
@@ -64,10 +68,7 @@ TEST(WalkingStairs, ClimbsTwoTreadsOfFiveCentimetres) {
 const std::string kRamp = std::string(WALK_SOURCE_DIR) + "/sim/scenarios/biped_ramp_up.yaml";
 
 TEST(WalkingRamp, WalksUpAFiveDegreeRampWithPitchedSoles) {
-  sim::Scenario sc =
-      sim::loadScenario(kRamp, controllerRegistry(), &sim::test::shippedPosture,
-                        {"controller.config.steps=4", "duration=" + std::to_string(kFourStepDuration),
-                         "log.rate=100"});
+  sim::Scenario sc = fourSteps(kRamp);
   sim::Simulation sim(sc.setup, std::move(sc.controller));
   const auto scored = walk::test::walkScored(sim);
   const WalkingScore& score = *scored;
@@ -87,16 +88,12 @@ TEST(WalkingRamp, WalksUpAFiveDegreeRampWithPitchedSoles) {
 
 TEST(WalkingRamp, LevelSolesDoNotWalkTheRamp) {
   // The same plan with every pitch 0: the soles land on their toes and the walk fails.
-  std::vector<std::string> overrides = {"controller.config.steps=4",
-                                        "duration=" + std::to_string(kFourStepDuration)};
   FootstepPlan level =
       loadFootstepPlan(std::string(WALK_SOURCE_DIR) + "/planners/plans/ramp_up.yaml");
   for (Footstep& s : level.steps) s.pitch = 0.0;
   const std::string path = std::string(WALK_BINARY_DIR) + "/test_ramp_level_soles.yaml";
   std::ofstream(path) << footstepPlanToYaml(level);
-  overrides.push_back("controller.config.plan=" + path);
-  sim::Scenario flat = sim::loadScenario(kRamp, controllerRegistry(), &sim::test::shippedPosture,
-                                         overrides);
+  sim::Scenario flat = fourSteps(kRamp, {"controller.config.plan=" + path});
   sim::Simulation sim(flat.setup, std::move(flat.controller));
   while (sim.step()) {
   }

@@ -8,6 +8,7 @@
 
 #include "walk/core/error.hpp"
 #include "walk/sim/world.hpp"
+#include "support/error_of.hpp"
 
 namespace {
 
@@ -230,12 +231,7 @@ TEST(World, RoughOffsetMovesTheCells) {
 TEST(World, InvalidConfigNamesTheField) {
   WorldConfig config;
   config.time_step = -1e-3;
-  try {
-    World world(config);
-    FAIL() << "no error";
-  } catch (const walk::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("world.time_step"), std::string::npos) << e.what();
-  }
+  EXPECT_CONTAINS(walk::test::errorOf([&] { World world(config); }), "world.time_step");
   config = WorldConfig{};
   config.terrain.type = TerrainType::Stairs;
   config.terrain.stair_count = 0;
@@ -243,22 +239,12 @@ TEST(World, InvalidConfigNamesTheField) {
   config = WorldConfig{};
   config.terrain.type = TerrainType::Ramp;
   config.terrain.ramp_angle = 0.6;
-  try {
-    World world(config);
-    FAIL() << "no error";
-  } catch (const walk::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("terrain.ramp_angle"), std::string::npos) << e.what();
-  }
+  EXPECT_CONTAINS(walk::test::errorOf([&] { World world(config); }), "terrain.ramp_angle");
   // A TerrainConfig built in code is checked as a scenario's is: a NaN grid offset is named.
   config = WorldConfig{};
   config.terrain.type = TerrainType::Rough;
   config.terrain.rough_offset = Eigen::Vector2d(0.0, std::nan(""));
-  try {
-    World world(config);
-    FAIL() << "no error";
-  } catch (const walk::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("terrain.rough_offset[1]"), std::string::npos) << e.what();
-  }
+  EXPECT_CONTAINS(walk::test::errorOf([&] { World world(config); }), "terrain.rough_offset[1]");
 }
 
 // Final state of a dropped box, sliding with an initial velocity (exercises friction).

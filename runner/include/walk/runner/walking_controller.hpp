@@ -201,6 +201,8 @@ class WalkingController final : public sim::Controller {
   sim::ControlStatus fail(const char* why);
   // Pattern sample interpolation at time t: fills input_.reference, sole_targets_, support_.
   void sampleReference(double t);
+  // Foot k carries more than touchdown_force (filtered normal force).
+  bool touchedDown(const ObservedState& s, std::size_t k) const;
   // Measures the foothold correction of a foot loaded in double support (touchdown.foothold);
   // a stance foot in contact keeps its target as its foothold when footholds are off, or when
   // it is still unmeasured in single support.
