@@ -44,6 +44,7 @@ void load(const ConfigNode& node, WalkingConfig& config) {
     t->optional("foothold", config.touchdown_foothold);
     t->optional("foothold_blend", config.touchdown_foothold_blend, NumberCheck::between(0.0, 1.0));
   }
+  if (const auto c = node.optionalChild("sole_compliance")) load(*c, config.sole_compliance);
   node.optional("step_adaptation", config.step_adaptation);
 }
 
@@ -83,7 +84,8 @@ std::vector<std::string> WalkingController::referenceNames() const {
   return {"com_x",     "com_y",     "com_z",     "zmp_x",     "zmp_y",     "zmp_ref_x",
           "zmp_ref_y", "zmp_meas_x", "zmp_meas_y", "dcm_ref_x", "dcm_ref_y", "dcm_est_x",
           "dcm_est_y", "r_foot_x",  "r_foot_y",  "r_foot_z",  "l_foot_x",  "l_foot_y",
-          "l_foot_z",  "support"};
+          "l_foot_z",  "support",   "r_sole_roll", "r_sole_pitch", "l_sole_roll",
+          "l_sole_pitch", "r_cop_x", "r_cop_y", "l_cop_x", "l_cop_y"};
 }
 
 void WalkingController::reset(const sim::ControllerContext& context,
@@ -136,6 +138,10 @@ void WalkingController::reset(const sim::ControllerContext& context,
   if (config_.layer.foot_admittance_enabled.value_or(false)) {
     feet_admittance_ = std::make_unique<FootAdmittance>(config_.layer.foot_admittance);
   }
+  sole_compliance_.reset();
+  if (config_.sole_compliance.enabled) {
+    sole_compliance_ = std::make_unique<SoleCompliance>(config_.sole_compliance);
+  }
   IkSettings ik;
   ik.restarts = 0;
   ik.max_iterations = 20;
@@ -166,6 +172,7 @@ void WalkingController::reset(const sim::ControllerContext& context,
   foothold_goal_.fill(Eigen::Vector3d::Zero());
   liftoff_foothold_.fill(Eigen::Vector3d::Zero());
   anchored_.fill(true);  // the initial feet stand where the plan was moved to
+  settling_.fill(false);  // the initial feet stand as they were placed
   anchor_.setZero();
   expected_acceleration_.setZero();
   // Each sole starts where it stands: on uneven ground its height differs from their mean.
@@ -369,8 +376,12 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
         liftoff_offset_[k] = height_offset_[k];
         liftoff_foothold_[k] = foothold_offset_[k];
         anchored_[k] = false;
+        if (sole_compliance_) sole_compliance_->liftOff(i);
+        settling_[k] = true;
+        settling_[1 - k] = false;  // the stance foot holds the ground it settled on
       }
       const double fade = std::max(0.0, 1.0 - 2.0 * swing_fraction_[k]);
+      if (sole_compliance_) sole_compliance_->swing(i, fade);
       foothold_offset_[k] = liftoff_foothold_[k] * fade;
       // Until the landing is measured, the stance blend below holds the faded offset (0).
       foothold_goal_[k] = foothold_offset_[k];
@@ -397,9 +408,19 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
         height_offset_[k] = std::max(-config_.touchdown_depth,
                                      height_offset_[k] - dt_ * config_.touchdown_speed);
       }
+      // A foot settles in the double support after its landing, for at most the plan's double
+      // support time (the last landing's stance lasts to the end of the walk).
+      if (settling_[k] && support_ == static_cast<int>(SupportPhase::Double) &&
+          tc - phase.start > plan_.timing.double_support) {
+        settling_[k] = false;
+      }
       target.translation().z() = ground_ + height + height_offset_[k];
+      if (sole_compliance_ && settling_[k]) {
+        sole_compliance_->settle(i, s.feet[k], s.soles[k], sole_size_[k], target, dt_);
+      }
     }
     shiftPlanar(target, foothold_offset_[k]);
+    if (sole_compliance_) target = sole_compliance_->apply(i, target);
     feet_[k] = feet_admittance_ && s.feet[k].in_contact && swing_fraction_[k] < 0.0
                    ? feet_admittance_->apply(i, target)
                    : target;
@@ -430,11 +451,21 @@ sim::ControlStatus WalkingController::update(const sim::SensorData& sensors,
   }
   command = command_;
   const StabilizerReference& r = input_.reference;
-  references_ << com.x(), com.y(), com.z(), output_.zmp.x(), output_.zmp.y(), r.zmp.x(),
+  references_.head(20) << com.x(), com.y(), com.z(), output_.zmp.x(), output_.zmp.y(), r.zmp.x(),
       r.zmp.y(), s.zmp.x(), s.zmp.y(), r.dcm.x(), r.dcm.y(), s.dcm.x(), s.dcm.y(),
       feet_[0].translation().x(), feet_[0].translation().y(), feet_[0].translation().z(),
       feet_[1].translation().x(), feet_[1].translation().y(), feet_[1].translation().z(),
       static_cast<double>(support_);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Eigen::Vector3d o =
+        sole_compliance_ ? sole_compliance_->offset(static_cast<int>(k)) : Eigen::Vector3d::Zero();
+    references_(20 + 2 * static_cast<Eigen::Index>(k)) = o.x();
+    references_(21 + 2 * static_cast<Eigen::Index>(k)) = o.y();
+    const Eigen::Vector2d cop = s.feet[k].in_contact ? soleCop(s.feet[k], s.soles[k])
+                                                     : Eigen::Vector2d::Zero();
+    references_(24 + 2 * static_cast<Eigen::Index>(k)) = std::isfinite(cop.x()) ? cop.x() : 0.0;
+    references_(25 + 2 * static_cast<Eigen::Index>(k)) = std::isfinite(cop.y()) ? cop.y() : 0.0;
+  }
   return sim::ControlStatus::Ok;
 }
 

@@ -33,6 +33,7 @@ terrain:
   rough_extent: 6.0
   rough_seed: 1
   rough_offset: [0.1, 0]
+  rough_flat_start: 0.1
 sensors:
   imu: {link: imu, gyro_noise: 0.002, gyro_bias: 0.001, accel_noise: 0.02, accel_bias: 0.01}
 controller:

@@ -125,6 +125,8 @@ void loadTerrain(const ConfigNode& n, TerrainConfig& t) {
       n.optional("rough_seed", t.rough_seed);
       n.optional("rough_offset", t.rough_offset,
                  NumberCheck::between(-kMaxTerrainSize, kMaxTerrainSize));
+      n.optional("rough_flat_start", t.rough_flat_start,
+                 NumberCheck::between(0.0, kMaxTerrainSize));
       break;
     case TerrainType::Ramp:
       n.optional("ramp_start", t.ramp_start);
@@ -448,7 +450,7 @@ std::string dumpScenario(const Scenario& s) {
   } else if (t.type == TerrainType::Rough) {
     w.write("rough_cell", t.rough_cell).write("rough_extent", t.rough_extent);
     w.write("rough_amplitude", t.rough_amplitude).write("rough_seed", t.rough_seed);
-    w.write("rough_offset", t.rough_offset);
+    w.write("rough_offset", t.rough_offset).write("rough_flat_start", t.rough_flat_start);
   } else if (t.type == TerrainType::Ramp) {
     w.write("ramp_start", t.ramp_start).write("ramp_length", t.ramp_length);
     w.write("ramp_angle", t.ramp_angle).write("ramp_width", t.ramp_width);

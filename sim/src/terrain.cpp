@@ -100,6 +100,8 @@ void validate(const TerrainConfig& c) {
               c.rough_offset.x());
       require(coordinate(c.rough_offset.y()), "rough_offset[1]", "a number within +-1e4 m",
               c.rough_offset.y());
+      require(c.rough_flat_start >= 0 && c.rough_flat_start <= kMaxTerrainSize,
+              "rough_flat_start", "a number in [0, 1e4] m", c.rough_flat_start);
       break;
     case TerrainType::Ramp:
       require(coordinate(c.ramp_start), "ramp_start", "a number within +-1e4 m", c.ramp_start);

@@ -251,11 +251,15 @@ World::World(const WorldConfig& config) : impl_(std::make_unique<Impl>()) {
     const double x0 = -0.5 * m.rough_cells * t.rough_cell;
     for (int i = 0; i < m.rough_cells; ++i) {
       for (int j = 0; j < m.rough_cells; ++j) {
-        const double top = t.height + t.rough_amplitude * uniform01(rng);
+        double top = t.height + t.rough_amplitude * uniform01(rng);
+        const double cx = t.rough_offset.x() + x0 + (i + 0.5) * t.rough_cell;
+        const double cy = t.rough_offset.y() + x0 + (j + 0.5) * t.rough_cell;
+        const double reach = t.rough_flat_start + 0.5 * t.rough_cell;
+        if (t.rough_flat_start > 0.0 && std::abs(cx) < reach && std::abs(cy) < reach) {
+          top = t.height + 0.5 * t.rough_amplitude;  // the flat start
+        }
         m.rough_tops[static_cast<std::size_t>(i) * m.rough_cells + j] = top;
-        addBox(t.rough_offset.x() + x0 + (i + 0.5) * t.rough_cell,
-               t.rough_offset.y() + x0 + (j + 0.5) * t.rough_cell, t.height - 0.05,
-               top, t.rough_cell, t.rough_cell);
+        addBox(cx, cy, t.height - 0.05, top, t.rough_cell, t.rough_cell);
       }
     }
   }

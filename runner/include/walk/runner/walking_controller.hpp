@@ -86,6 +86,7 @@
 #include "walk/runner/foot_admittance.hpp"
 #include "walk/runner/position_layer.hpp"
 #include "walk/runner/position_stabilizer.hpp"
+#include "walk/runner/sole_compliance.hpp"
 #include "walk/runner/state_observer.hpp"
 #include "walk/runner/step_adaptation_layer.hpp"
 #include "walk/runner/zmp_tracking.hpp"
@@ -171,6 +172,9 @@ struct WalkingConfig {
   /// acceleration for a tilt: 0.01-0.02 rad of pitch and roll error while walking, which puts
   /// the estimated CoM 1-2 cm off the feet.
   bool tilt_compensation = true;
+  /// Sole compliance of the stance feet (key sole_compliance, sole_compliance.hpp): a sole
+  /// whose centre of pressure reaches its rim turns about it onto the ground it rests on.
+  SoleComplianceConfig sole_compliance;
   /// Online step adaptation for push recovery (key step_adaptation, default off).
   StepAdaptationConfig step_adaptation;
 };
@@ -220,6 +224,7 @@ class WalkingController final : public sim::Controller {
   std::unique_ptr<Stabilizer> stabilizer_;
   std::unique_ptr<WholeBodyIk> ik_;
   std::unique_ptr<FootAdmittance> feet_admittance_;
+  std::unique_ptr<SoleCompliance> sole_compliance_;
   std::unique_ptr<ContactTorques> contact_torques_;
   std::unique_ptr<RobotData> ff_data_;
   std::unique_ptr<StepAdaptationLayer> adaptation_;
@@ -246,6 +251,9 @@ class WalkingController final : public sim::Controller {
   /// foothold_goal_ is the measured correction, foothold_offset_ the one applied (blended in).
   std::array<Eigen::Vector3d, 2> foothold_offset_{}, foothold_goal_{}, liftoff_foothold_{};
   std::array<bool, 2> anchored_{};  ///< the stance foot's foothold correction is measured
+  /// The foot is settling onto the ground (sole_compliance): from its touch-down (or the
+  /// start) until the other foot lifts off.
+  std::array<bool, 2> settling_{};
   Eigen::Vector2d anchor_ = Eigen::Vector2d::Zero();  ///< last stance anchoring offset
   Eigen::Vector3d expected_acceleration_ = Eigen::Vector3d::Zero();  ///< tilt_compensation
   int support_ = 0;

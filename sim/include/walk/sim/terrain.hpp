@@ -154,6 +154,11 @@ struct TerrainConfig {
   double rough_amplitude = 0.02;
   /// Rough: seed of the cell heights (std::mt19937_64).
   std::uint64_t rough_seed = 1;
+  /// Rough: half side r [m] (>= 0) of a flat start: every cell that overlaps the square
+  /// |x|, |y| < r about the origin has its top at the mean height + rough_amplitude / 2, so that
+  /// a robot placed at the origin stands level; 0: none. The other cells keep their heights
+  /// (the seed's draws are unchanged).
+  double rough_flat_start = 0.0;
 
   /// Platforms: the boxes (1..kMaxPlatforms), by default defaultPlatforms().
   std::vector<PlatformConfig> platforms = defaultPlatforms();
