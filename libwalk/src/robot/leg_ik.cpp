@@ -1,11 +1,12 @@
 #include "walk/core/robot/leg_ik.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "walk/core/error.hpp"
-#include "walk/core/robot/kinematics.hpp"
 
 namespace walk {
 namespace {
@@ -34,12 +35,21 @@ LegIk::LegIk(const RobotModel& model, int leg, IkSettings settings)
       leg_(leg),
       settings_(settings),
       rows_(legTaskRows(model, leg)),
-      data_(model),
       q_(model.nq()),
       best_(model.nq()),
       lower_(model.lowerPositionLimits()),
       upper_(model.upperPositionLimits()) {
-  const auto k = static_cast<Eigen::Index>(model.legs()[static_cast<std::size_t>(leg)].joints.size());
+  const Leg& l = model.legs()[static_cast<std::size_t>(leg)];
+  // The bodies from the foot's up to the base, reversed: chain_[c] is moved by l.joints[c]
+  // (a foot is moved by at least one joint, so the chain is never empty).
+  for (int b = model.frames()[static_cast<std::size_t>(l.foot)].body; b > 0;
+       b = model.bodies()[static_cast<std::size_t>(b)].parent) {
+    chain_.push_back(b);
+  }
+  std::reverse(chain_.begin(), chain_.end());
+  chain_pose_.resize(chain_.size());
+  chain_axis_.resize(chain_.size());
+  const auto k = static_cast<Eigen::Index>(l.joints.size());
   j_leg_.setZero(rows_, k);
   dq_.setZero(k);
   for (Eigen::Index j = 0; j < lower_.size(); ++j) {
@@ -50,18 +60,56 @@ LegIk::LegIk(const RobotModel& model, int leg, IkSettings settings)
   }
 }
 
+void LegIk::chainKinematics(const Eigen::Isometry3d& base) {
+  const auto& bodies = model_.bodies();
+  const Eigen::Isometry3d root = model_.floatingBase() ? base : Eigen::Isometry3d::Identity();
+  for (std::size_t c = 0; c < chain_.size(); ++c) {
+    const Body& body = bodies[static_cast<std::size_t>(chain_[c])];
+    const double qj = q_(body.joint);
+    // pose = parent * origin * joint motion about / along the axis, as in forwardKinematics().
+    Eigen::Isometry3d& pose = chain_pose_[c];
+    pose = (c == 0 ? root : chain_pose_[c - 1]) * body.origin;
+    if (body.type == JointType::Prismatic) {
+      pose.translation() += pose.linear() * (body.axis * qj);
+    } else {
+      pose.linear() = pose.linear() * Eigen::AngleAxisd(qj, body.axis).toRotationMatrix();
+    }
+    chain_axis_[c] = pose.linear() * body.axis;
+  }
+  const Frame& foot = model_.frames()[static_cast<std::size_t>(
+      model_.legs()[static_cast<std::size_t>(leg_)].foot)];
+  foot_ = chain_pose_.back() * foot.placement;
+}
+
+void LegIk::chainJacobian() {
+  const auto& bodies = model_.bodies();
+  // The foot origin as frameJacobian() computes it (rounds differently from foot_.translation()).
+  const Frame& foot = model_.frames()[static_cast<std::size_t>(
+      model_.legs()[static_cast<std::size_t>(leg_)].foot)];
+  const Eigen::Vector3d p = chain_pose_.back() * foot.placement.translation();
+  for (std::size_t c = 0; c < chain_.size(); ++c) {
+    const Eigen::Vector3d& a = chain_axis_[c];
+    auto column = j_leg_.col(static_cast<Eigen::Index>(c));
+    // Linear rows: the axis (prismatic) or a x (p - o) (revolute); angular rows: 0 or the axis.
+    if (bodies[static_cast<std::size_t>(chain_[c])].type == JointType::Prismatic) {
+      column.head<3>() = a;
+      if (rows_ == 6) column.tail<3>().setZero();
+    } else {
+      column.head<3>() = a.cross(p - chain_pose_[c].translation());
+      if (rows_ == 6) column.tail<3>() = a;
+    }
+  }
+}
+
 void LegIk::error(const Eigen::Isometry3d& target, Eigen::Matrix<double, 6, 1>& e) const {
-  const Eigen::Isometry3d foot =
-      framePose(model_, data_, model_.legs()[static_cast<std::size_t>(leg_)].foot);
-  e.head<3>() = target.translation() - foot.translation();
-  e.tail<3>() = rows_ == 6 ? rotationVector(target.linear() * foot.linear().transpose())
+  e.head<3>() = target.translation() - foot_.translation();
+  e.tail<3>() = rows_ == 6 ? rotationVector(target.linear() * foot_.linear().transpose())
                            : Eigen::Vector3d::Zero();
 }
 
 IkResult LegIk::run(const Eigen::Isometry3d& base, const Eigen::Isometry3d& target) {
   const Leg& leg = model_.legs()[static_cast<std::size_t>(leg_)];
   const auto k = static_cast<Eigen::Index>(leg.joints.size());
-  const int offset = model_.baseDofs();
   Eigen::MatrixXd& j_leg = j_leg_;
   Eigen::VectorXd& dq = dq_;
   TaskMatrix jjt(rows_, rows_);
@@ -69,7 +117,7 @@ IkResult LegIk::run(const Eigen::Isometry3d& base, const Eigen::Isometry3d& targ
   Eigen::Matrix<double, 6, 1> e;
   IkResult result;
   for (int it = 0; it <= settings_.max_iterations; ++it) {
-    forwardKinematics(model_, data_, base, q_);
+    chainKinematics(base);
     error(target, e);
     result.position_error = e.head<3>().norm();
     result.orientation_error = e.tail<3>().norm();
@@ -82,10 +130,7 @@ IkResult LegIk::run(const Eigen::Isometry3d& base, const Eigen::Isometry3d& targ
     if (it == settings_.max_iterations) {
       break;
     }
-    frameJacobian(model_, data_, leg.foot, data_.jacobian);
-    for (Eigen::Index c = 0; c < k; ++c) {
-      j_leg.col(c) = data_.jacobian.col(offset + leg.joints[static_cast<std::size_t>(c)]).head(rows_);
-    }
+    chainJacobian();
     // Damping grows with the error: Gauss-Newton near the solution, gradient-like far from it.
     const double lambda = 1e-3 * e.squaredNorm() + 1e-14;
     jjt.noalias() = j_leg * j_leg.transpose();

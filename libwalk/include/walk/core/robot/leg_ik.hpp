@@ -6,14 +6,16 @@
 ///   e = [p* - p(q); log(R* R(q)^T)],   dq = J^T (J J^T + lambda E)^-1 e,
 /// with J the foot Jacobian restricted to the leg's joints. A leg with six or more joints
 /// matches the full pose (6 rows); a shorter leg (a quadruped's three) matches the position only.
+/// Each iteration updates only the leg's own chain (base -> foot), not the whole robot: the
+/// other bodies move neither the foot nor J.
 /// When the start fails it restarts from the middle of the joint ranges and from seeded random
 /// configurations; a target no start reaches is reported Unreachable (never silently clamped),
 /// with q left at the closest configuration found.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
-#include "walk/core/robot/robot_data.hpp"
 #include "walk/core/robot/robot_model.hpp"
 
 namespace walk {
@@ -58,6 +60,11 @@ class LegIk {
  private:
   // One Gauss-Newton run from the current q_; returns the final task-error norms.
   IkResult run(const Eigen::Isometry3d& base, const Eigen::Isometry3d& target);
+  // Poses and world axes of the chain's bodies and the foot pose for q_ (forwardKinematics()
+  // restricted to the chain, same arithmetic).
+  void chainKinematics(const Eigen::Isometry3d& base);
+  // j_leg_ from the chain's poses and axes (frameJacobian() restricted to the leg's columns).
+  void chainJacobian();
   void error(const Eigen::Isometry3d& target, Eigen::Matrix<double, 6, 1>& e) const;
   bool withinLimits(const Eigen::VectorXd& q) const;
 
@@ -65,7 +72,10 @@ class LegIk {
   int leg_;
   IkSettings settings_;
   int rows_;
-  RobotData data_;
+  std::vector<int> chain_;  ///< (k) bodies moved by the leg's joints, base to foot
+  std::vector<Eigen::Isometry3d> chain_pose_;  ///< (k) world pose of each chain body
+  std::vector<Eigen::Vector3d> chain_axis_;    ///< (k) world axis of each chain body's joint
+  Eigen::Isometry3d foot_ = Eigen::Isometry3d::Identity();  ///< world pose of the foot frame
   Eigen::VectorXd q_;      ///< (n) working configuration
   Eigen::VectorXd best_;   ///< (n) closest configuration found so far
   Eigen::VectorXd lower_, upper_;  ///< (n) position limits (finite stand-ins for continuous)

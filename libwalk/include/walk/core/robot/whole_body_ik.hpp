@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "walk/core/robot/leg_ik.hpp"
+#include "walk/core/robot/robot_data.hpp"
 
 namespace walk {
 
