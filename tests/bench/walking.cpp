@@ -42,6 +42,11 @@
 // warm start 0.9-1; walk-sim run sim/scenarios/biped_walk.yaml --set world.method=quickstep
 // --set world.iterations=20 --set world.warm_start=0.9) the walk runs at 15-21x but stops
 // (tracking limit) or lands 1-15 cm off the plan.
+// With the leg IK iterating on the leg's own chain instead of the whole robot (load average 2.5,
+// medians of 5): tick_in_loop 24.9 / 24.8 / 24.0 / 24.8 us (30.8 / 30.9 / 31.2 / 31.4 us before,
+// same load); real-time factor 10.2x / 10.1x / 10.1x / 9.9x, controller 22 % of it. Callgrind
+// (as above): the walking controller 16 % of a step (whole-body IK 9 %, of it the leg IK 7 %;
+// 120 k instructions per tick, was 188 k).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
