@@ -68,10 +68,11 @@ void SoleCompliance::settle(int foot, const StabilizerFoot& state, const Eigen::
     const Eigen::Matrix3d tilt = target.linear().transpose() * sole.linear();
     const double pitch = std::atan2(-tilt(2, 0), tilt(0, 0));
     const double roll = std::atan2(tilt(2, 1), tilt(2, 2));
+    // A tilt within the dead band is the estimator's error on level ground: turn back to 0.
     const double band = config_.follow_dead_band;
-    auto outside = [band](double v) { return std::copysign(std::max(0.0, std::abs(v) - band), v); };
-    d_pitch = dt / config_.follow_time * outside(pitch - o.y());
-    d_roll = dt / config_.follow_time * outside(roll - o.x());
+    auto goal = [band](double v) { return std::abs(v) > band ? v : 0.0; };
+    d_pitch = dt / config_.follow_time * (goal(pitch) - o.y());
+    d_roll = dt / config_.follow_time * (goal(roll) - o.x());
   }
   const double pitch = std::clamp(o.y() + d_pitch, -config_.max_rotation, config_.max_rotation);
   const double roll = std::clamp(o.x() + d_roll, -config_.max_rotation, config_.max_rotation);

@@ -18,8 +18,10 @@
 /// theta_y, dz), limited to +-max_rotation, are applied in the target's own axes,
 ///   R = R_target R_y(theta_y) R_x(theta_x),   z = z_target + dz,
 /// held through the stance, and turned back over the first half of the next swing (swing()),
-/// so that the foot lands level again. A measured tilt within follow_dead_band is not
-/// followed (the estimator's own tilt error, a few mrad, would tilt the robot on flat ground).
+/// so that the foot lands level again. A measured tilt within follow_dead_band counts as level
+/// ground (goal 0): the estimator's own tilt error while walking, a few mrad, followed, would
+/// tilt the robot on flat ground (the final CoM of 5 steps of 0.3 m 6.5 mm off with a band of
+/// 3 mrad, 3.9 mm with 10 mrad, 2.2 mm without the compliance).
 /// Allocation-free, never throws; a non-finite wrench or pose leaves the offsets unchanged.
 
 #include <array>
@@ -45,7 +47,7 @@ struct SoleComplianceConfig {
   double gain = 30.0;         ///< K [rad/(s m)] (>= 0)
   double dead_band = 0.5;     ///< d, fraction of the half sole (0..1)
   double follow_time = 0.2;   ///< T [s] (> 0)
-  double follow_dead_band = 0.003;  ///< [rad] (>= 0)
+  double follow_dead_band = 0.01;  ///< [rad] (>= 0)
   double max_rotation = 0.2;  ///< [rad] (> 0)
   double min_force = 40.0;    ///< [N] (> 0)
 };
