@@ -254,7 +254,9 @@ World::World(const WorldConfig& config) : impl_(std::make_unique<Impl>()) {
         double top = t.height + t.rough_amplitude * uniform01(rng);
         const double cx = t.rough_offset.x() + x0 + (i + 0.5) * t.rough_cell;
         const double cy = t.rough_offset.y() + x0 + (j + 0.5) * t.rough_cell;
-        const double reach = t.rough_flat_start + 0.5 * t.rough_cell;
+        // Overlap with the open square: a cell that only touches its border keeps its height
+        // (the tolerance absorbs the rounding of the cell centres).
+        const double reach = t.rough_flat_start + 0.5 * t.rough_cell - 1e-9 * t.rough_cell;
         if (t.rough_flat_start > 0.0 && std::abs(cx) < reach && std::abs(cy) < reach) {
           top = t.height + 0.5 * t.rough_amplitude;  // the flat start
         }

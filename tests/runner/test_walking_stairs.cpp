@@ -7,9 +7,11 @@
 // And up a true 5 degree ramp (sim/scenarios/biped_ramp_up.yaml, planners/plans/ramp_up.yaml,
 // the first 4 steps): every footprint within 1 cm and 2 degrees of the plan, within 5 mm of its
 // height and 1 degree of its planned sole pitch (a level sole on the incline would be 5 degrees
-// off); the same steps planned with level soles do not walk.
+// off). The same steps planned with level soles do not walk with the landing compliance off,
+// and walk with it on (the landing soles settle onto the incline).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -86,18 +88,49 @@ TEST(WalkingRamp, WalksUpAFiveDegreeRampWithPitchedSoles) {
   EXPECT_LT(score.finalComError(sim.groundTruth().com), 0.02);
 }
 
-TEST(WalkingRamp, LevelSolesDoNotWalkTheRamp) {
-  // The same plan with every pitch 0: the soles land on their toes and the walk fails.
+// The ramp plan's first 4 steps with every sole pitch 0: a plan that does not know the incline.
+std::string levelSoleRampPlan() {
   FootstepPlan level =
       loadFootstepPlan(std::string(WALK_SOURCE_DIR) + "/planners/plans/ramp_up.yaml");
   for (Footstep& s : level.steps) s.pitch = 0.0;
   const std::string path = std::string(WALK_BINARY_DIR) + "/test_ramp_level_soles.yaml";
   std::ofstream(path) << footstepPlanToYaml(level);
-  sim::Scenario flat = fourSteps(kRamp, {"controller.config.plan=" + path});
+  return path;
+}
+
+TEST(WalkingRamp, LevelSolesWithoutLandingComplianceDoNotWalkTheRamp) {
+  // Held level by the stiff ankles, the soles land on their heels and the walk fails.
+  sim::Scenario flat = fourSteps(kRamp, {"controller.config.plan=" + levelSoleRampPlan(),
+                                         "controller.config.sole_compliance.enabled=false"});
   sim::Simulation sim(flat.setup, std::move(flat.controller));
   while (sim.step()) {
   }
   EXPECT_NE(sim.result().status, sim::RunStatus::Completed);
+}
+
+TEST(WalkingRamp, LandingComplianceWalksTheRampWithLevelSoles) {
+  // The landing soles turn onto the incline the plan does not know (sole_compliance.hpp): all
+  // 4 steps land within the flat-ground goals, and the last landed sole (left, on the incline)
+  // has settled at the incline's pitch (-0.0873 rad, toe up) within 1 degree.
+  sim::Scenario sc = fourSteps(kRamp, {"controller.config.plan=" + levelSoleRampPlan()});
+  sim::Simulation sim(sc.setup, std::move(sc.controller));
+  const auto& walker = dynamic_cast<const WalkingController&>(sim.controller());
+  const auto scored = walk::test::walkScored(sim);
+  const WalkingScore& score = *scored;
+  ASSERT_TRUE(walk::test::walkedAllSteps(sim, score, 4u));
+  for (const FootprintError& f : score.footprints()) {
+    std::printf("level soles, ramp step %d (%s): landing error %.2f mm, yaw %.3f deg\n", f.step,
+                f.foot == 0 ? "right" : "left", 1e3 * f.position, f.yaw * 180.0 / M_PI);
+    EXPECT_LT(f.position, 0.01) << "step " << f.step;
+    EXPECT_LT(f.yaw, 2.0 * M_PI / 180.0) << "step " << f.step;
+  }
+  EXPECT_LT(score.finalComError(sim.groundTruth().com), 0.02);
+  const std::vector<std::string> names = walker.referenceNames();
+  const auto it = std::find(names.begin(), names.end(), "l_sole_pitch");
+  ASSERT_NE(it, names.end());
+  const double pitch = walker.references()(it - names.begin());
+  std::printf("left sole's compliance pitch at the end: %.4f rad (incline -0.0873)\n", pitch);
+  EXPECT_NEAR(pitch, -0.0873, 1.0 * M_PI / 180.0);
 }
 
 }  // namespace

@@ -39,6 +39,15 @@
 ///    pressed out of the legs in double support (which made the trailing foot slip as it
 ///    unloaded) nor carried into the next steps. The correction fades over the first half of
 ///    the foot's next swing, which lands on the plan;
+///  - landing compliance (sole_compliance, sole_compliance.hpp): from a foot's touch-down until
+///    the other foot lifts off (at most the plan's double support time), its sole target turns
+///    about the measured centre of pressure towards the side that hangs while that CoP lies on
+///    the sole's rim (half the sole from its centre), and otherwise follows the sole's measured
+///    tilt (beyond 10 mrad; less is level ground); the settled orientation is held through the
+///    stance and turned back over the first half of the next swing. On uneven ground the plan
+///    does not know (a tile edge under the sole, an incline planned with level soles) the sole
+///    then rests on the ground instead of on one rim, and the stiff ankle does not tip the
+///    robot over that rim once the sole carries it alone;
 ///  - stance anchoring (stance_anchor): each tick the observed state is moved horizontally by
 ///    the mean offset from the estimated stance soles (in contact, foothold measured) to their
 ///    targets (StateObserver::translate), after the step adaptation layer; the stabilizer sees
@@ -69,7 +78,9 @@
 /// Published references (log columns ref_*): com_x, com_y, com_z (desired CoM), zmp_x, zmp_y
 /// (desired ZMP), zmp_ref_x, zmp_ref_y (pattern ZMP), zmp_meas_x, zmp_meas_y (measured),
 /// dcm_ref_x, dcm_ref_y, dcm_est_x, dcm_est_y, r_foot_x, r_foot_y, r_foot_z, l_foot_x,
-/// l_foot_y, l_foot_z (sole targets), support (0 double, 1 right, 2 left: planned).
+/// l_foot_y, l_foot_z (sole targets), support (0 double, 1 right, 2 left: planned),
+/// r_sole_roll, r_sole_pitch, l_sole_roll, l_sole_pitch (landing compliance offsets [rad]),
+/// r_cop_x, r_cop_y, l_cop_x, l_cop_y (measured CoP in each sole's frame, 0 out of contact).
 
 #include <array>
 #include <memory>
