@@ -4,19 +4,31 @@
 # second (double support 20 % of each step). Bisection; a probe walks when it survives (completes,
 # does not fall, nothing but the soles touches the ground) and meets issue 12's flat-ground
 # goals, scored from the ground truth in the summary's `walking` fields: every footprint within
-# 1 cm of the plan and the final CoM within 2 cm of the final feet's midpoint.
+# 1 cm of the plan and the final CoM within 2 cm of the final feet's midpoint. The `-stiff`
+# columns have the landing compliance off (controller.config.sole_compliance, on by default):
+# on flat ground it costs some speed (it turns a landing sole whose CoP reaches the rim, as at
+# a short double support's heel strike), on uneven ground it is what walks
+# (biped_walk_uneven.experiments.yaml).
 #
 #   walk-sim compare sim/scenarios/experiments/biped_walk_speed.experiments.yaml --out results/speed
 seeds: [1]
 strategies:
   - name: preview-zmp_admittance
     set: {controller: {type: walking, rate: 1000, config: {generator: preview, stabilizer: {type: zmp_admittance}, straight: {steps: 10, step_length: 0.2, cadence: 1.0}}}}
+  - name: preview-zmp_admittance-stiff
+    set: {controller: {type: walking, rate: 1000, config: {generator: preview, stabilizer: {type: zmp_admittance}, straight: {steps: 10, step_length: 0.2, cadence: 1.0}, sole_compliance: {enabled: false}}}}
   - name: dcm-zmp_admittance
     set: {controller: {type: walking, rate: 1000, config: {generator: dcm, stabilizer: {type: zmp_admittance}, straight: {steps: 10, step_length: 0.2, cadence: 1.0}}}}
+  - name: dcm-zmp_admittance-stiff
+    set: {controller: {type: walking, rate: 1000, config: {generator: dcm, stabilizer: {type: zmp_admittance}, straight: {steps: 10, step_length: 0.2, cadence: 1.0}, sole_compliance: {enabled: false}}}}
   - name: preview-dcm_feedback
     set: {controller: {type: walking, rate: 1000, config: {generator: preview, stabilizer: {type: dcm_feedback}, straight: {steps: 10, step_length: 0.2, cadence: 1.0}}}}
+  - name: preview-dcm_feedback-stiff
+    set: {controller: {type: walking, rate: 1000, config: {generator: preview, stabilizer: {type: dcm_feedback}, straight: {steps: 10, step_length: 0.2, cadence: 1.0}, sole_compliance: {enabled: false}}}}
   - name: dcm-dcm_feedback
     set: {controller: {type: walking, rate: 1000, config: {generator: dcm, stabilizer: {type: dcm_feedback}, straight: {steps: 10, step_length: 0.2, cadence: 1.0}}}}
+  - name: dcm-dcm_feedback-stiff
+    set: {controller: {type: walking, rate: 1000, config: {generator: dcm, stabilizer: {type: dcm_feedback}, straight: {steps: 10, step_length: 0.2, cadence: 1.0}, sole_compliance: {enabled: false}}}}
 experiments:
   - name: largest_cadence_20cm_steps
     scenario: ../biped_walk.yaml
