@@ -1,4 +1,6 @@
-// Exact reduction of the mixed LCP of ODE's dWorldStep (ODE 0.16, double precision).
+// Exact reduction of the mixed LCP of ODE's dWorldStep (ODE 0.16, double precision); the public
+// face (switch, counts, the limits) is walk/sim/ode_lcp.hpp. Compiled only when the ODE found at
+// configure time is 0.16.x in double precision (sim/CMakeLists.txt).
 //
 // dWorldStep hands its whole constraint problem A x = b + w (A = J M^-1 J' + CFM, lower
 // triangle, row stride dPAD(n); b and x interleaved in `pairsbx`, lo and hi in `pairslh`) to
@@ -17,27 +19,33 @@
 // Dantzig solver on the small (|B| = 24..36) problem.
 //
 // The function below has dxSolveLCP's signature and so takes its place in libode's calls
-// (ELF symbol interposition: libwalk_sim is ahead of libode in the lookup order); ODE's
-// solver is found with dlsym(RTLD_NEXT). It falls back to ODE's solver on the whole problem
-// whenever the reduction does not apply (no unbounded or no bounded rows, a friction index
-// into an unbounded row, a caller that wants w, a non-positive pivot) and when
-// WALK_ODE_LCP=dantzig is set in the environment.
+// (ELF symbol interposition: libwalk_sim is ahead of libode in the lookup order). ODE's
+// solver is found at the first call with dlsym(RTLD_NEXT), or else in the library that
+// defines dWorldStep; when neither gives ODE's own function the process stops with a message
+// (no solver is left to call). It falls back to ODE's solver on the whole problem whenever
+// the reduction does not apply (no unbounded or no bounded rows, a friction index into an
+// unbounded row, a caller that wants w, one of ODE's first nub rows not unbounded, a
+// non-positive pivot) and when the reduction is switched off (WALK_ODE_LCP=dantzig or
+// walk::sim::setOdeLcpReductionEnabled(false)).
 
 #include <dlfcn.h>
 #include <ode/ode.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <cstring>
+#include <cstdio>
 #include <vector>
 
-#include "ode_context.hpp"
+#include "ode_lcp_counts.hpp"
 
 struct dxWorldProcessMemArena;
 static_assert(sizeof(dReal) == sizeof(double), "the reduction is written for double-precision ODE");
+
+// ODE 0.16's internal Dantzig entry point (ode/src/lcp.h), interposed (defined below).
+void dxSolveLCP(dxWorldProcessMemArena* memarena, unsigned n, dReal* A, dReal* pairsbx,
+                dReal* outer_w, unsigned nub, dReal* pairslh, int* findex);
 
 namespace {
 
@@ -46,33 +54,56 @@ using SolveLcpFn = void (*)(dxWorldProcessMemArena*, unsigned, dReal*, dReal*, d
 
 constexpr const char* kSolveLcpSymbol = "_Z10dxSolveLCPP22dxWorldProcessMemArenajPdS1_S1_jS1_Pi";
 
+// ODE's own dxSolveLCP: the next definition after libwalk_sim's in the lookup order, or else
+// the one of the library that defines dWorldStep (its own definition comes first in the
+// lookup from its handle). Null when neither is found or both give this file's function.
+SolveLcpFn findOdeSolveLcp() {
+  void* const self = reinterpret_cast<void*>(&::dxSolveLCP);
+  void* p = dlsym(RTLD_NEXT, kSolveLcpSymbol);
+  if (!p || p == self) {
+    p = nullptr;
+    Dl_info info{};
+    if (dladdr(reinterpret_cast<void*>(&dWorldStep), &info) != 0 && info.dli_fname) {
+      if (void* lib = dlopen(info.dli_fname, RTLD_LAZY | RTLD_NOLOAD)) {
+        p = dlsym(lib, kSolveLcpSymbol);
+        dlclose(lib);
+      }
+    }
+    if (p == self) p = nullptr;
+  }
+  return reinterpret_cast<SolveLcpFn>(p);
+}
+
+// Checked at the first call: without ODE's solver no step can be solved, reduced or not.
 SolveLcpFn odeSolveLcp() {
-  static const SolveLcpFn fn =
-      reinterpret_cast<SolveLcpFn>(dlsym(RTLD_NEXT, kSolveLcpSymbol));
+  static const SolveLcpFn fn = [] {
+    const SolveLcpFn f = findOdeSolveLcp();
+    if (!f) {
+      std::fprintf(stderr,
+                   "walk::sim: ODE's dxSolveLCP (%s) was not found next to walk::sim's reduced "
+                   "LCP solver; rebuild walk with -DWALK_ODE_LCP_REDUCTION=OFF\n",
+                   kSolveLcpSymbol);
+      std::abort();
+    }
+    return f;
+  }();
   return fn;
 }
 
-bool reductionEnabled() {
-  static const bool on = [] {
-    const char* v = std::getenv("WALK_ODE_LCP");
-    return !(v && std::strcmp(v, "dantzig") == 0);
-  }();
-  return on;
-}
-
-std::atomic<std::int64_t> g_reduced{0};
-std::atomic<std::int64_t> g_full{0};
-
 inline unsigned padded(unsigned a) { return a > 1 ? (((a - 1) | 3U) + 1U) : a; }
 
-// Per-thread workspace; the symbolic factor is kept while the unbounded rows and their
-// sparsity stay the same.
+// Per-thread workspace; the symbolic factor is kept while the unbounded rows and the
+// structure of A_UU stay the same (exactly: the order and so the round-off depend on the
+// current problem only, never on the steps or runs before). Its buffers are reserved for
+// twice the rows of the largest problem so far (as the World reserves ODE's step memory), so
+// a step allocates only when it has more rows than any before.
 struct Workspace {
+  std::size_t cap_n = 0, cap_nu = 0;  // rows and unbounded rows the buffers are reserved for
   std::vector<int> U, B, pos;
   std::vector<unsigned char> in_U;
   // Symbolic factor of A_UU.
   std::vector<int> cached_U;
-  std::vector<unsigned char> seen;  // nu x nu, original U order: structural nonzeros so far
+  std::vector<unsigned char> seen;  // nu x nu, original U order: nonzeros of A_UU
   std::vector<unsigned char> mask;  // nu x nu, elimination order: L's structure (with fill)
   std::vector<int> perm;            // elimination order k -> U index
   std::vector<int> cols_start, cols;  // per row of L (elimination order): columns j < i
@@ -81,7 +112,43 @@ struct Workspace {
   // Numeric work.
   std::vector<double> Z, g, h, S, bxr, lhr;
   std::vector<int> fr, reach_start, reach, mark, zfirst, zlast;
+  // analyse()'s work.
+  std::vector<unsigned char> graph;
+  std::vector<char> done;
+  std::vector<int> nbrs, iperm;
 };
+
+// Reserves the buffers for n rows of which nu unbounded (nu = 0: the n-sized ones only).
+void reserve(Workspace& w, std::size_t n, std::size_t nu) {
+  if (n > w.cap_n) {
+    w.cap_n = std::max<std::size_t>(2 * n, 64);
+    const std::size_t N = w.cap_n;
+    for (auto* v : {&w.U, &w.B, &w.pos, &w.cached_U, &w.fr, &w.reach_start, &w.zfirst, &w.zlast}) {
+      v->reserve(N + 1);
+    }
+    w.in_U.reserve(N);
+    w.bxr.reserve(2 * N);
+    w.lhr.reserve(2 * N);
+    w.S.reserve((N + 4) * N);
+  }
+  if (nu > w.cap_nu) {
+    w.cap_nu = std::max<std::size_t>(2 * nu, 32);
+    const std::size_t M = w.cap_nu;
+    for (auto* v : {&w.seen, &w.mask, &w.graph}) v->reserve(M * M);
+    w.L.reserve(M * M);
+    w.cols.reserve(M * M);
+    for (auto* v : {&w.perm, &w.cols_start, &w.parent, &w.mark, &w.nbrs, &w.iperm}) {
+      v->reserve(M + 1);
+    }
+    w.done.reserve(M);
+    w.g.reserve(M);
+    w.h.reserve(M);
+  }
+  if (w.Z.capacity() < w.cap_n * w.cap_nu) {
+    w.Z.reserve(w.cap_n * w.cap_nu);
+    w.reach.reserve(w.cap_n * w.cap_nu);
+  }
+}
 
 Workspace& workspace() {
   thread_local Workspace ws;
@@ -91,10 +158,12 @@ Workspace& workspace() {
 // Minimum-degree order of the graph `seen` (nu nodes) and the structure of its Cholesky
 // factor.
 void analyse(Workspace& w, int nu) {
-  std::vector<unsigned char> g(w.seen);
-  std::vector<char> done(static_cast<std::size_t>(nu), 0);
+  std::vector<unsigned char>& g = w.graph;
+  g = w.seen;
+  std::vector<char>& done = w.done;
+  done.assign(static_cast<std::size_t>(nu), 0);
   w.perm.assign(static_cast<std::size_t>(nu), 0);
-  std::vector<int> nbrs;
+  std::vector<int>& nbrs = w.nbrs;
   for (int k = 0; k < nu; ++k) {
     int best = -1, best_deg = 0;
     for (int v = 0; v < nu; ++v) {
@@ -114,7 +183,8 @@ void analyse(Workspace& w, int nu) {
       for (int b : nbrs) g[a * nu + b] = 1;
     }
   }
-  std::vector<int> iperm(static_cast<std::size_t>(nu));
+  std::vector<int>& iperm = w.iperm;
+  iperm.assign(static_cast<std::size_t>(nu), 0);
   for (int k = 0; k < nu; ++k) iperm[w.perm[k]] = k;
   // Structure of L: (i, j), i > j in elimination order, nonzero in the filled graph.
   w.mask.assign(static_cast<std::size_t>(nu) * nu, 0);
@@ -146,10 +216,12 @@ void analyse(Workspace& w, int nu) {
 // Solves with the reduction; false (nothing written) when it does not apply.
 // noipa: the workspace is thread_local; specialised on it, every access would go through
 // __tls_get_addr.
-__attribute__((noipa)) bool solveReduced(Workspace& w, dxWorldProcessMemArena* arena,
-                                            unsigned n, const dReal* A, dReal* pairsbx,
+__attribute__((noipa)) bool solveReduced(Workspace& w, SolveLcpFn ode,
+                                            dxWorldProcessMemArena* arena, unsigned n,
+                                            unsigned nub, const dReal* A, dReal* pairsbx,
                                             const dReal* pairslh, const int* findex) {
   const unsigned s = padded(n);
+  reserve(w, n, 0);
   w.U.clear();
   w.B.clear();
   w.pos.assign(n, -1);
@@ -165,6 +237,11 @@ __attribute__((noipa)) bool solveReduced(Workspace& w, dxWorldProcessMemArena* a
   }
   const int nu = static_cast<int>(w.U.size()), nb = static_cast<int>(w.B.size());
   if (nu == 0 || nb == 0) return false;
+  reserve(w, n, static_cast<std::size_t>(nu));
+  // ODE takes its first nub rows as unbounded whatever their bounds say.
+  for (unsigned i = 0; i < nub && i < n; ++i) {
+    if (!w.in_U[i]) return false;
+  }
   if (findex) {
     for (int r : w.B) {
       const int f = findex[r];
@@ -175,14 +252,14 @@ __attribute__((noipa)) bool solveReduced(Workspace& w, dxWorldProcessMemArena* a
     return i >= j ? A[static_cast<std::size_t>(i) * s + j] : A[static_cast<std::size_t>(j) * s + i];
   };
 
-  // Symbolic factor: (re)built when the unbounded rows change or A_UU has a nonzero outside
-  // the known structure.
+  // Symbolic factor: (re)built when the unbounded rows or the nonzeros of A_UU change.
   bool rebuild = w.cached_U != w.U;
   if (rebuild) w.seen.assign(static_cast<std::size_t>(nu) * nu, 0);
   for (int p = 0; p < nu; ++p) {
     for (int q = 0; q < p; ++q) {
-      if (a(w.U[p], w.U[q]) != 0.0 && !w.seen[p * nu + q]) {
-        w.seen[p * nu + q] = w.seen[q * nu + p] = 1;
+      const unsigned char nonzero = a(w.U[p], w.U[q]) != 0.0 ? 1 : 0;
+      if (nonzero != w.seen[p * nu + q]) {
+        w.seen[p * nu + q] = w.seen[q * nu + p] = nonzero;
         rebuild = true;
       }
     }
@@ -280,8 +357,8 @@ __attribute__((noipa)) bool solveReduced(Workspace& w, dxWorldProcessMemArena* a
     w.lhr[2 * r + 1] = pairslh[2 * w.B[r] + 1];
     if (findex && findex[w.B[r]] >= 0) w.fr[r] = w.pos[findex[w.B[r]]];
   }
-  odeSolveLcp()(arena, static_cast<unsigned>(nb), w.S.data(), w.bxr.data(), nullptr, 0,
-                w.lhr.data(), findex ? w.fr.data() : nullptr);
+  ode(arena, static_cast<unsigned>(nb), w.S.data(), w.bxr.data(), nullptr, 0, w.lhr.data(),
+      findex ? w.fr.data() : nullptr);
 
   // x_U = L'^-1 (g - Z x_B).
   w.h = w.g;
@@ -304,21 +381,17 @@ __attribute__((noipa)) bool solveReduced(Workspace& w, dxWorldProcessMemArena* a
 
 }  // namespace
 
-namespace walk::sim::detail {
-std::int64_t reducedLcpSolves() { return g_reduced.load(std::memory_order_relaxed); }
-std::int64_t fullLcpSolves() { return g_full.load(std::memory_order_relaxed); }
-}  // namespace walk::sim::detail
-
 // ODE 0.16's internal Dantzig entry point (ode/src/lcp.h), interposed.
 __attribute__((visibility("default"))) void dxSolveLCP(dxWorldProcessMemArena* memarena,
                                                         unsigned n, dReal* A, dReal* pairsbx,
                                                         dReal* outer_w, unsigned nub,
                                                         dReal* pairslh, int* findex) {
-  if (!outer_w && reductionEnabled() &&
-      solveReduced(workspace(), memarena, n, A, pairsbx, pairslh, findex)) {
-    g_reduced.fetch_add(1, std::memory_order_relaxed);
+  const SolveLcpFn ode = odeSolveLcp();
+  if (!outer_w && walk::sim::detail::odeLcpReductionSwitchedOn() &&
+      solveReduced(workspace(), ode, memarena, n, nub, A, pairsbx, pairslh, findex)) {
+    walk::sim::detail::countOdeLcpSolve(true);
     return;
   }
-  g_full.fetch_add(1, std::memory_order_relaxed);
-  odeSolveLcp()(memarena, n, A, pairsbx, outer_w, nub, pairslh, findex);
+  walk::sim::detail::countOdeLcpSolve(false);
+  ode(memarena, n, A, pairsbx, outer_w, nub, pairslh, findex);
 }
