@@ -6,13 +6,15 @@
 # heights: an early contact stops lowering the foot, a late one keeps descending, and the foot
 # stays at the height where it found the ground for its stance. Other seeds:
 # --set terrain.rough_seed=N; other stabilizers: --set "controller.config.stabilizer={type: dcm_feedback}".
+# The tiles under the start are level (rough_flat_start), so the robot starts standing rather
+# than dropped onto two heights.
 # Status (issue 12): with seeds 1-3 each generator (preview, dcm) x stabilizer (zmp_admittance,
-# dcm_feedback) walks all 10 steps, every landing within 6.2 mm and 0.53 degrees of the plan
-# (x-y) and the final CoM within 6.5 mm (biped_walk_plans.experiments.yaml, rough_1cm_seed_*).
-# Not solved: tiles under the sole edges (--set "terrain.rough_offset=[0, 0]", the footprints
-# then straddle tile edges): the sole rests on an edge and the robot tips about it; the walk
-# stops at 3.2-3.3 s with either stabilizer (seeds 1-3), at 2-10 s with the stance feet's
-# admittance on.
+# dcm_feedback) walks all 10 steps, every landing within 5.3 mm of the plan
+# (biped_walk_plans.experiments.yaml, rough_1cm_seed_*). Tile edges under the soles
+# (--set "terrain.rough_offset=[X, 0]", the edge X from the sole centre along x, X - 0.2 when
+# X > 0.1): the landing compliance (controller.config.sole_compliance) walks edges 8 cm from
+# the centre within 1 cm in 7 of 8 cells; edges within 4 cm of the centre still tip the robot
+# (biped_walk_uneven.experiments.yaml).
 name: biped_rough
 duration: 14.0
 seed: 1
