@@ -12,6 +12,7 @@
 #include <string>
 
 #include "support/allocation_counter.hpp"
+#include "support/config_text.hpp"
 #include "support/error_of.hpp"
 #include "walk/core/config/config_file.hpp"
 #include "walk/core/config/config_node.hpp"
@@ -344,10 +345,7 @@ TEST(SoleCompliance, SoleCopIsThePointOfZeroTangentialMoment) {
 // ---- 9. configuration -----------------------------------------------------------------------
 
 SoleComplianceConfig loadText(const std::string& yaml) {
-  const ConfigFile file = ConfigFile::parse(yaml, "sole_compliance.yaml");
-  SoleComplianceConfig config;
-  loadConfig(file.root(), config);
-  return config;
+  return walk::test::loadConfigText<SoleComplianceConfig>(yaml, "sole_compliance.yaml");
 }
 
 TEST(SoleCompliance, ConfigLoadsEveryKeyStrictly) {

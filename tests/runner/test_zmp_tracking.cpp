@@ -16,6 +16,7 @@
 // - Choi's condition checked at construction (errors prefixed with the key), strict YAML
 //   loading, and no allocation in comTarget().
 #include "support/allocation_counter.hpp"
+#include "support/config_text.hpp"
 #include "support/error_of.hpp"
 #include "support/rk4.hpp"
 
@@ -495,10 +496,7 @@ TEST(ZmpTracking, GainsBreakingChoisConditionThrowNamingTheKey) {
 }
 
 ZmpTrackingConfig loadYaml(const std::string& text) {
-  const ConfigFile file = ConfigFile::parse(text, "zmp_tracking.yaml");
-  ZmpTrackingConfig config;
-  loadConfig(file.root(), config);
-  return config;
+  return walk::test::loadConfigText<ZmpTrackingConfig>(text, "zmp_tracking.yaml");
 }
 
 TEST(ZmpTracking, YamlLoadingIsStrict) {
