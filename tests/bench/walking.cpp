@@ -47,6 +47,13 @@
 // same load); real-time factor 10.2x / 10.1x / 10.1x / 9.9x, controller 22 % of it. Callgrind
 // (as above): the walking controller 16 % of a step (whole-body IK 9 %, of it the leg IK 7 %;
 // 120 k instructions per tick, was 188 k).
+// With the reduced dWorldStep LCP (walk/sim/ode_lcp.hpp) and the landing compliance
+// (sole_compliance) on (load average 3.2, another build at nice 10, medians of 5): tick 12.0 /
+// 12.0 / 13.2 / 13.2 us; tick_in_loop 24.5 / 25.7 / 24.9 / 24.8 us; real-time factor 15.3x /
+// 14.8x / 15.3x / 15.2x, controller 34 % of it. The same run with WALK_ODE_LCP=dantzig (ODE's
+// solver on the whole LCP): 10.0x / 10.1x / 10.0x / 10.0x, controller 22 %. The 20x goal is
+// still not met: the controller alone is 34 % of a step (20x would need the whole step at
+// 50 us; it is 65 us).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
