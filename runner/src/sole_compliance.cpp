@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "walk/core/config/config_node.hpp"
+#include "walk/core/contact/zmp.hpp"
 #include "walk/core/error.hpp"
 
 namespace walk::runner {
@@ -19,13 +21,12 @@ void load(const ConfigNode& node, SoleComplianceConfig& config) {
 }
 
 Eigen::Vector2d soleCop(const StabilizerFoot& foot, const Eigen::Isometry3d& sole) {
-  const Eigen::Matrix3d& R = sole.linear();
+  // The ZMP of the wrench in sole axes on the sole plane (z = 0 in the sole frame).
+  const Eigen::Matrix3d Rt = sole.linear().transpose();
   const ContactWrench& w = foot.wrench;
-  const Eigen::Vector3d force = R.transpose() * w.force;
-  const Eigen::Vector3d torque =
-      R.transpose() * (w.torque + (w.point - sole.translation()).cross(w.force));
-  if (!(force.z() > 0.0)) return Eigen::Vector2d::Constant(std::nan(""));
-  return Eigen::Vector2d(-torque.y() / force.z(), torque.x() / force.z());
+  const std::optional<Eigen::Vector3d> p = zmpFromForceTorqueSensor(
+      Rt * (w.point - sole.translation()), Rt * w.force, Rt * w.torque, 0.0, 0.0);
+  return p ? Eigen::Vector2d(p->head<2>()) : Eigen::Vector2d::Constant(std::nan(""));
 }
 
 SoleCompliance::SoleCompliance(const SoleComplianceConfig& config) : config_(config) {

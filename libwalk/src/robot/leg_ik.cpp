@@ -1,7 +1,6 @@
 #include "walk/core/robot/leg_ik.hpp"
 
 #include <Eigen/Cholesky>
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -40,15 +39,10 @@ LegIk::LegIk(const RobotModel& model, int leg, IkSettings settings)
       lower_(model.lowerPositionLimits()),
       upper_(model.upperPositionLimits()) {
   const Leg& l = model.legs()[static_cast<std::size_t>(leg)];
-  // The bodies from the foot's up to the base, reversed: chain_[c] is moved by l.joints[c]
-  // (a foot is moved by at least one joint, so the chain is never empty).
-  for (int b = model.frames()[static_cast<std::size_t>(l.foot)].body; b > 0;
-       b = model.bodies()[static_cast<std::size_t>(b)].parent) {
-    chain_.push_back(b);
-  }
-  std::reverse(chain_.begin(), chain_.end());
-  chain_pose_.resize(chain_.size());
-  chain_axis_.resize(chain_.size());
+  // The leg's bodies l.bodies[c], moved by l.joints[c] (a foot is moved by at least one joint,
+  // so the chain is never empty).
+  chain_pose_.resize(l.bodies.size());
+  chain_axis_.resize(l.bodies.size());
   const auto k = static_cast<Eigen::Index>(l.joints.size());
   j_leg_.setZero(rows_, k);
   dq_.setZero(k);
@@ -62,9 +56,10 @@ LegIk::LegIk(const RobotModel& model, int leg, IkSettings settings)
 
 void LegIk::chainKinematics(const Eigen::Isometry3d& base) {
   const auto& bodies = model_.bodies();
+  const std::vector<int>& chain = model_.legs()[static_cast<std::size_t>(leg_)].bodies;
   const Eigen::Isometry3d root = model_.floatingBase() ? base : Eigen::Isometry3d::Identity();
-  for (std::size_t c = 0; c < chain_.size(); ++c) {
-    const Body& body = bodies[static_cast<std::size_t>(chain_[c])];
+  for (std::size_t c = 0; c < chain.size(); ++c) {
+    const Body& body = bodies[static_cast<std::size_t>(chain[c])];
     const double qj = q_(body.joint);
     // pose = parent * origin * joint motion about / along the axis, as in forwardKinematics().
     Eigen::Isometry3d& pose = chain_pose_[c];
@@ -83,15 +78,16 @@ void LegIk::chainKinematics(const Eigen::Isometry3d& base) {
 
 void LegIk::chainJacobian() {
   const auto& bodies = model_.bodies();
+  const std::vector<int>& chain = model_.legs()[static_cast<std::size_t>(leg_)].bodies;
   // The foot origin as frameJacobian() computes it (rounds differently from foot_.translation()).
   const Frame& foot = model_.frames()[static_cast<std::size_t>(
       model_.legs()[static_cast<std::size_t>(leg_)].foot)];
   const Eigen::Vector3d p = chain_pose_.back() * foot.placement.translation();
-  for (std::size_t c = 0; c < chain_.size(); ++c) {
+  for (std::size_t c = 0; c < chain.size(); ++c) {
     const Eigen::Vector3d& a = chain_axis_[c];
     auto column = j_leg_.col(static_cast<Eigen::Index>(c));
     // Linear rows: the axis (prismatic) or a x (p - o) (revolute); angular rows: 0 or the axis.
-    if (bodies[static_cast<std::size_t>(chain_[c])].type == JointType::Prismatic) {
+    if (bodies[static_cast<std::size_t>(chain[c])].type == JointType::Prismatic) {
       column.head<3>() = a;
       if (rows_ == 6) column.tail<3>().setZero();
     } else {

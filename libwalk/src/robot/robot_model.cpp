@@ -291,8 +291,10 @@ class RobotModelBuilder {
       for (int b = model.frames_[static_cast<std::size_t>(frame)].body; b > 0;
            b = model.bodies_[static_cast<std::size_t>(b)].parent) {
         leg.joints.push_back(model.bodies_[static_cast<std::size_t>(b)].joint);
+        leg.bodies.push_back(b);
       }
       std::reverse(leg.joints.begin(), leg.joints.end());
+      std::reverse(leg.bodies.begin(), leg.bodies.end());
       return leg;
     };
 

@@ -72,8 +72,7 @@ class LegIk {
   int leg_;
   IkSettings settings_;
   int rows_;
-  std::vector<int> chain_;  ///< (k) bodies moved by the leg's joints, base to foot
-  std::vector<Eigen::Isometry3d> chain_pose_;  ///< (k) world pose of each chain body
+  std::vector<Eigen::Isometry3d> chain_pose_;  ///< (k) world pose of each of Leg::bodies
   std::vector<Eigen::Vector3d> chain_axis_;    ///< (k) world axis of each chain body's joint
   Eigen::Isometry3d foot_ = Eigen::Isometry3d::Identity();  ///< world pose of the foot frame
   Eigen::VectorXd q_;      ///< (n) working configuration

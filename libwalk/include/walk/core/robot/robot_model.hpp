@@ -73,6 +73,7 @@ struct Leg {
   std::string foot_frame;   ///< name of the foot link
   int foot = -1;            ///< frame index of the foot
   std::vector<int> joints;  ///< indices into q, from the base to the foot
+  std::vector<int> bodies;  ///< the bodies joints[i] moves (bodies[i]), from the base to the foot
   double sole_length = 0.0;  ///< sole extent along the foot x axis [m] (0: point foot or unknown)
   double sole_width = 0.0;   ///< sole extent along the foot y axis [m]
 };
