@@ -17,6 +17,7 @@ namespace {
 
 std::atomic<std::int64_t> g_reduced{0};
 std::atomic<std::int64_t> g_full{0};
+std::atomic<std::int64_t> g_box_rows_free{0};
 
 // The switch, initialised from the environment at its first use.
 std::atomic<bool>& switchedOn() {
@@ -40,7 +41,8 @@ void setOdeLcpReductionEnabled(bool enabled) {
 }
 
 OdeLcpCounts odeLcpCounts() {
-  return {g_reduced.load(std::memory_order_relaxed), g_full.load(std::memory_order_relaxed)};
+  return {g_reduced.load(std::memory_order_relaxed), g_full.load(std::memory_order_relaxed),
+          g_box_rows_free.load(std::memory_order_relaxed)};
 }
 
 namespace detail {
@@ -50,6 +52,8 @@ bool odeLcpReductionSwitchedOn() { return switchedOn().load(std::memory_order_re
 void countOdeLcpSolve(bool reduced) {
   (reduced ? g_reduced : g_full).fetch_add(1, std::memory_order_relaxed);
 }
+
+void countOdeLcpBoxRowsFree() { g_box_rows_free.fetch_add(1, std::memory_order_relaxed); }
 
 }  // namespace detail
 }  // namespace walk::sim

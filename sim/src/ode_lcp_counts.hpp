@@ -10,4 +10,7 @@ bool odeLcpReductionSwitchedOn();
 /// Counts one LCP solve, reduced or handed to ODE's solver on the whole problem.
 void countOdeLcpSolve(bool reduced);
 
+/// Counts one reduced solve in which the box rows were eliminated with the unbounded ones.
+void countOdeLcpBoxRowsFree();
+
 }  // namespace walk::sim::detail

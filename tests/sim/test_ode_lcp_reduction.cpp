@@ -1,6 +1,7 @@
 // The reduced LCP solve of dWorldStep (walk/sim/ode_lcp.hpp): the shipped biped walk and
 // quadruped trot take it on every step and end where ODE's solver on the whole problem ends
-// (to round-off); free bodies on the terrain (no unbounded rows) fall back to ODE's solver;
+// (to round-off), with the biped's servo motors eliminated too while they are within their
+// effort limits and without them at the limits; free bodies on the terrain (no unbounded rows) fall back to ODE's solver;
 // QuickStep never reaches the LCP solver. Without the reduction compiled in (not ODE 0.16.x
 // double precision) both counts stay 0 and the runs are the same.
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include <cstdio>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "sim/sim_test_support.hpp"
 #include "walk/runner/controllers.hpp"
@@ -35,7 +37,8 @@ class ReductionSwitch {
 
 OdeLcpCounts countsSince(const OdeLcpCounts& before) {
   const OdeLcpCounts now = odeLcpCounts();
-  return {now.reduced - before.reduced, now.full - before.full};
+  return {now.reduced - before.reduced, now.full - before.full,
+          now.box_rows_free - before.box_rows_free};
 }
 
 struct RunEnd {
@@ -47,11 +50,12 @@ struct RunEnd {
 };
 
 // Runs a shipped scenario for `duration` seconds with the reduction on or off.
-RunEnd runScenario(const std::string& file, double duration, bool reduction) {
+RunEnd runScenario(const std::string& file, double duration, bool reduction,
+                   std::vector<std::string> overrides = {}) {
   const ReductionSwitch with(reduction);
+  overrides.push_back("duration=" + std::to_string(duration));
   Scenario sc = loadScenario(std::string(WALK_SOURCE_DIR) + "/sim/scenarios/" + file,
-                             runner::controllerRegistry(), &test::shippedPosture,
-                             {"duration=" + std::to_string(duration)});
+                             runner::controllerRegistry(), &test::shippedPosture, overrides);
   EXPECT_EQ(sc.setup.world.method, StepMethod::Dantzig) << file;
   Simulation sim(sc.setup, std::move(sc.controller));
   const OdeLcpCounts before = odeLcpCounts();
@@ -74,11 +78,13 @@ RunEnd runScenario(const std::string& file, double duration, bool reduction) {
 // six orders of magnitude below what any test of the walk scores (0.1 mm and up), and far
 // above round-off, yet a single wrong constraint force (a wrong row, a sign, a missed
 // friction index) would move the robot by millimetres within a few steps.
-void expectSameRun(const std::string& file, double duration, std::int64_t min_reduced) {
-  const RunEnd reduced = runScenario(file, duration, true);
-  const RunEnd full = runScenario(file, duration, false);
-  ASSERT_EQ(reduced.status, RunStatus::Completed) << file;
-  ASSERT_EQ(full.status, RunStatus::Completed) << file;
+// Returns the run with the reduction.
+RunEnd expectSameRun(const std::string& file, double duration, std::int64_t min_reduced,
+                     const std::vector<std::string>& overrides = {}) {
+  const RunEnd reduced = runScenario(file, duration, true, overrides);
+  const RunEnd full = runScenario(file, duration, false, overrides);
+  EXPECT_EQ(reduced.status, RunStatus::Completed) << file;
+  EXPECT_EQ(full.status, RunStatus::Completed) << file;
   if (odeLcpReductionCompiled()) {
     // Not vacuous: (nearly) every step of the run was solved reduced.
     EXPECT_GE(reduced.solves.reduced, min_reduced) << file;
@@ -96,9 +102,10 @@ void expectSameRun(const std::string& file, double duration, std::int64_t min_re
                                          full.truth.base_pose.linear()).angle();
   const double d_com = (reduced.truth.com - full.truth.com).norm();
   const double d_vcom = (reduced.truth.com_velocity - full.truth.com_velocity).norm();
-  std::printf("%s, %.1f s: %lld reduced and %lld full solves; |d base| %.3g m, d rot %.3g rad, "
-              "|d CoM| %.3g m, |d CoM velocity| %.3g m/s\n",
+  std::printf("%s, %.1f s: %lld reduced (%lld with the motors free) and %lld full solves; "
+              "|d base| %.3g m, d rot %.3g rad, |d CoM| %.3g m, |d CoM velocity| %.3g m/s\n",
               file.c_str(), duration, static_cast<long long>(reduced.solves.reduced),
+              static_cast<long long>(reduced.solves.box_rows_free),
               static_cast<long long>(reduced.solves.full), d_base, d_rot, d_com, d_vcom);
   EXPECT_LT(d_base, 1e-9) << file;
   EXPECT_LT(d_rot, 1e-9) << file;
@@ -108,11 +115,29 @@ void expectSameRun(const std::string& file, double duration, std::int64_t min_re
   std::printf("%s: largest horizontal CoM displacement %.1f mm\n", file.c_str(),
               1e3 * full.max_com_displacement);
   EXPECT_GT(full.max_com_displacement, 0.01) << file;
+  return reduced;
 }
 
 TEST(OdeLcpReduction, BipedWalkEndsWhereOdesSolverEnds) {
   // 3 s: the 1.6 s initial double support, the first step's lift-off and most of its swing.
-  expectSameRun("biped_walk.yaml", 3.0, 2900);
+  const RunEnd run = expectSameRun("biped_walk.yaml", 3.0, 2900);
+  if (odeLcpReductionCompiled()) {
+    // The servos stay within their effort limits: (nearly) every solve eliminated the motor
+    // rows with the joints' (the Dantzig pivoting ran on the contact rows only).
+    EXPECT_GE(run.solves.box_rows_free, 2900);
+  }
+}
+
+TEST(OdeLcpReduction, SaturatedMotorsFallBackToTheReductionWithoutThem) {
+  // The biped holding a pelvis 40 times as heavy: after 25 ms the servos are at their effort
+  // limits, and the CoM moves 11 cm in 0.5 s. A motor row at its bound is not free, so those
+  // solves take the reduction of the joints' rows only, and still end where ODE's solver ends.
+  const RunEnd run = expectSameRun("biped_heavy_trunk_hold.yaml", 0.5, 490,
+                                   {"robot.mass_scale={pelvis: 40}"});
+  if (odeLcpReductionCompiled()) {
+    EXPECT_GE(run.solves.box_rows_free, 1);                       // before the limits
+    EXPECT_LE(run.solves.box_rows_free, run.solves.reduced / 2);  // then at them
+  }
 }
 
 TEST(OdeLcpReduction, QuadrupedTrotEndsWhereOdesSolverEnds) {

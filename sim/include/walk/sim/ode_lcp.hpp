@@ -12,9 +12,18 @@
 ///   x_U = A_UU^-1 (b_U - A_UB x_B),
 /// and x_B solves the LCP of the same bounds and friction indices with the Schur complement
 ///   S = A_BB - A_BU A_UU^-1 A_UB,   r = b_B - A_BU A_UU^-1 b_U.
-/// walk::sim factors A_UU with a sparse Cholesky factor (minimum-degree order, the symbolic
-/// factor kept while the rows and their sparsity stay) and runs ODE's own Dantzig solver on
-/// S, r only (the biped: 24..36 of 84..96 rows; about 1.5x the real-time factor of a walk).
+/// walk::sim factors A_UU with a sparse Cholesky factor (the rows of a joint as one dense
+/// block, blocks in minimum-degree order, the symbolic factor kept while the rows and the
+/// coupling of the blocks stay) and runs ODE's own Dantzig solver on S, r only.
+///
+/// Free box rows. A row with fixed finite bounds (a joint motor's force limit, no friction row
+/// scaled by it) whose solution lies within its bounds has w = 0 there, like an unbounded
+/// row. So each solve first takes the box rows into U as well; when the solution
+/// of that problem has every box row within its bounds, it satisfies the whole LCP and is
+/// its (unique) solution; otherwise the solve is repeated with U = the unbounded rows only.
+/// For the walking biped the servos are within their limits on nearly every step, and the
+/// Dantzig pivoting runs on the contact rows alone (the biped: 9..24 of 84..96 rows, against
+/// 24..36 without the motors; the real-time factor of a walk about 2x that of ODE's solver).
 ///
 /// Exactness: it is the same problem with one solution (A positive definite), so the result
 /// is ODE's up to round-off (a different factorisation and pivot order): the relative
@@ -54,6 +63,9 @@ namespace walk::sim {
 struct OdeLcpCounts {
   std::int64_t reduced = 0;  ///< solved with the Schur reduction
   std::int64_t full = 0;     ///< handed to ODE's solver on the whole problem
+  /// Of the reduced solves, those in which the box rows (joint motors) came out within their
+  /// bounds with the unbounded ones, and so were eliminated with them.
+  std::int64_t box_rows_free = 0;
 };
 
 /// True when this build of walk::sim contains the reduction (ODE 0.16.x, double precision).
