@@ -278,9 +278,14 @@ bool solveSplit(Workspace& w, Factor& f, SolveLcpFn ode, dxWorldProcessMemArena*
     const dReal* Ap = A + static_cast<std::size_t>(w.U[p]) * s;
     const int bp = w.block[p];
     unsigned char* row = &w.coupled[static_cast<std::size_t>(bp) * nblock];
-    for (int q = 0; q < w.block_start[bp]; ++q) {
-      unsigned char& r = row[w.block[q]];
-      if (!r && Ap[w.U[q]] != 0.0) r = 1;
+    for (int c = 0; c < bp; ++c) {
+      if (row[c]) continue;  // coupled by an earlier row of the block
+      for (int q = w.block_start[c]; q < w.block_start[c + 1]; ++q) {
+        if (Ap[w.U[q]] != 0.0) {
+          row[c] = 1;
+          break;
+        }
+      }
     }
   }
   for (int b = 0; b < nblock; ++b) {
