@@ -7,6 +7,39 @@
 #include "walk/core/error.hpp"
 
 namespace walk {
+namespace {
+
+// acc + a b, rounded as Eigen's product kernels round it (one fused rounding where the target
+// has FMA, else the product and the sum each rounded).
+inline double multiplyAdd(double a, double b, double acc) {
+#ifdef __FMA__
+  return std::fma(a, b, acc);
+#else
+  return acc + a * b;
+#endif
+}
+
+// dst(i, j) = (add ? dst(i, j) : 0) + sign * sum_k lhs(i, k) rhs(k, j) for i in `rows`, j in
+// `cols`, k in `inner` (ascending): Eigen's dense product kernel sums along k in ascending order
+// into an accumulator started at 0 and then adds sign times it to the destination, so leaving out
+// terms that are exactly 0 (the other axes') gives the dense product's result bit for bit.
+template <typename Lhs, typename Rhs>
+void axisProduct(const std::vector<int>& rows, const std::vector<int>& inner,
+                 const std::vector<int>& cols, const Lhs& lhs, const Rhs& rhs,
+                 double sign, bool add, Eigen::MatrixXd& dst) {
+  double* out = dst.data();
+  const Eigen::Index stride = dst.outerStride();
+  for (const int j : cols) {
+    for (const int i : rows) {
+      double acc = 0.0;
+      for (const int k : inner) acc = multiplyAdd(lhs(i, k), rhs(k, j), acc);
+      double& d = out[i + j * stride];
+      d = (add ? d : 0.0) + sign * acc;
+    }
+  }
+}
+
+}  // namespace
 
 void load(const ConfigNode& node, BaseKalmanFilterConfig& config) {
   const NumberCheck positive = NumberCheck::positive();
@@ -65,8 +98,19 @@ BaseKalmanFilter::BaseKalmanFilter(int feet, const BaseKalmanFilterConfig& confi
   PCt_ = Eigen::MatrixXd::Zero(n, m);
   K_ = Eigen::MatrixXd::Zero(n, m);
   Kt_ = Eigen::MatrixXd::Zero(m, n);
-  KR_ = Eigen::MatrixXd::Zero(n, m);
   llt_ = Eigen::LLT<Eigen::MatrixXd>(m);
+  // Per axis a: state p_b(a), v_b(a), p_i(a); measurements r_i(a), v_b(a) of each foot, h_i (z).
+  for (int a = 0; a < 3; ++a) {
+    std::vector<int>& s = state_axis_[static_cast<std::size_t>(a)];
+    std::vector<int>& y = measurement_axis_[static_cast<std::size_t>(a)];
+    s = {a, 3 + a};
+    for (int i = 0; i < feet; ++i) s.push_back(6 + 3 * i + a);
+    for (int i = 0; i < feet; ++i) y.push_back(3 * i + a);
+    for (int i = 0; i < feet; ++i) y.push_back(3 * feet + 3 * i + a);
+    if (a == 2) {
+      for (int i = 0; i < feet; ++i) y.push_back(6 * feet + i);
+    }
+  }
   reset(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Matrix3Xd::Zero(3, feet));
 }
 
@@ -125,13 +169,20 @@ EstimatorStatus BaseKalmanFilter::update(double dt, const Eigen::Vector3d& accel
     y_(6 * n + i) =
         contact(i) * ground_height + (1.0 - contact(i)) * x_(6 + 3 * i + 2);
   }
-  AP_.noalias() = A_ * P_;
-  P_.noalias() = AP_ * A_.transpose();
+  for (std::size_t a = 0; a < 3; ++a) {
+    const std::vector<int>& s = state_axis_[a];
+    axisProduct(s, s, s, A_, P_, 1.0, false, AP_);              // AP = A P
+    axisProduct(s, s, s, AP_, A_.transpose(), 1.0, false, P_);  // P = AP A'
+  }
   P_ += Q_;
 
   // Update: S = C P- C' + R, K = P- C' S^-1 (from the Cholesky factor of S).
-  PCt_.noalias() = P_ * C_.transpose();
-  S_.noalias() = C_ * PCt_;
+  for (std::size_t a = 0; a < 3; ++a) {
+    const std::vector<int>& s = state_axis_[a];
+    const std::vector<int>& y = measurement_axis_[a];
+    axisProduct(s, s, y, P_, C_.transpose(), 1.0, false, PCt_);  // PC' = P C'
+    axisProduct(y, s, y, C_, PCt_, 1.0, false, S_);              // S = C PC'
+  }
   S_.diagonal() += r_;
   llt_.compute(S_);
   if (llt_.info() != Eigen::Success) {
@@ -147,11 +198,15 @@ EstimatorStatus BaseKalmanFilter::update(double dt, const Eigen::Vector3d& accel
   x_.noalias() += K_ * innovation_;
   // Joseph form P+ = (I - K C) P- (I - K C)' + K R K', then symmetrised against round-off.
   IKC_.setIdentity();
-  IKC_.noalias() -= K_ * C_;
-  AP_.noalias() = IKC_ * P_;
-  P_.noalias() = AP_ * IKC_.transpose();
-  KR_ = K_ * r_.asDiagonal();
-  P_.noalias() += KR_ * K_.transpose();
+  const auto KR = [this](int i, int m) { return K_(i, m) * r_(m); };  // K R (R diagonal)
+  for (std::size_t a = 0; a < 3; ++a) {
+    const std::vector<int>& s = state_axis_[a];
+    const std::vector<int>& y = measurement_axis_[a];
+    axisProduct(s, y, s, K_, C_, -1.0, true, IKC_);                // I - K C
+    axisProduct(s, s, s, IKC_, P_, 1.0, false, AP_);               // AP = (I - K C) P-
+    axisProduct(s, s, s, AP_, IKC_.transpose(), 1.0, false, P_);  // P = AP (I - K C)'
+    axisProduct(s, y, s, KR, K_.transpose(), 1.0, true, P_);       // P += K R K'
+  }
   AP_ = P_.transpose();
   P_ = 0.5 * (P_ + AP_);
 
