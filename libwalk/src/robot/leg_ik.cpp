@@ -1,7 +1,9 @@
 #include "walk/core/robot/leg_ik.hpp"
 
 #include <Eigen/Cholesky>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 
@@ -16,6 +18,11 @@ using TaskVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
 Eigen::Vector3d rotationVector(const Eigen::Matrix3d& R) {
   const Eigen::AngleAxisd aa(R);
   return aa.axis() * aa.angle();
+}
+
+// a and b hold the same bits.
+bool sameBits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
 
 // Task rows of leg `leg` (6 with six or more joints, else position only); walk::Error naming
@@ -46,6 +53,8 @@ LegIk::LegIk(const RobotModel& model, int leg, IkSettings settings)
   const auto k = static_cast<Eigen::Index>(l.joints.size());
   j_leg_.setZero(rows_, k);
   dq_.setZero(k);
+  chain_q_.setZero(k);
+  chain_base_linear_.setZero();
   for (Eigen::Index j = 0; j < lower_.size(); ++j) {
     if (!std::isfinite(lower_(j)) || !std::isfinite(upper_(j))) {
       lower_(j) = -M_PI;
@@ -58,6 +67,31 @@ void LegIk::chainKinematics(const Eigen::Isometry3d& base) {
   const auto& bodies = model_.bodies();
   const std::vector<int>& chain = model_.legs()[static_cast<std::size_t>(leg_)].bodies;
   const Eigen::Isometry3d root = model_.floatingBase() ? base : Eigen::Isometry3d::Identity();
+  const Frame& foot = model_.frames()[static_cast<std::size_t>(
+      model_.legs()[static_cast<std::size_t>(leg_)].foot)];
+  bool same = chain_cached_;
+  for (Eigen::Index i = 0; same && i < 9; ++i) {
+    same = sameBits(root.linear()(i % 3, i / 3), chain_base_linear_(i % 3, i / 3));
+  }
+  for (std::size_t c = 0; same && c < chain.size(); ++c) {
+    same = sameBits(q_(bodies[static_cast<std::size_t>(chain[c])].joint),
+                    chain_q_(static_cast<Eigen::Index>(c)));
+  }
+  if (same) {
+    // Only the base position moved: the translation part of each product below.
+    for (std::size_t c = 0; c < chain.size(); ++c) {
+      const Body& body = bodies[static_cast<std::size_t>(chain[c])];
+      const Eigen::Isometry3d& parent = c == 0 ? root : chain_pose_[c - 1];
+      Eigen::Isometry3d& pose = chain_pose_[c];
+      pose.translation() = parent.linear() * body.origin.translation() + parent.translation();
+      if (body.type == JointType::Prismatic) {
+        pose.translation() += pose.linear() * (body.axis * q_(body.joint));
+      }
+    }
+    foot_.translation() =
+        chain_pose_.back().linear() * foot.placement.translation() + chain_pose_.back().translation();
+    return;
+  }
   for (std::size_t c = 0; c < chain.size(); ++c) {
     const Body& body = bodies[static_cast<std::size_t>(chain[c])];
     const double qj = q_(body.joint);
@@ -70,9 +104,10 @@ void LegIk::chainKinematics(const Eigen::Isometry3d& base) {
       pose.linear() = pose.linear() * Eigen::AngleAxisd(qj, body.axis).toRotationMatrix();
     }
     chain_axis_[c] = pose.linear() * body.axis;
+    chain_q_(static_cast<Eigen::Index>(c)) = qj;
   }
-  const Frame& foot = model_.frames()[static_cast<std::size_t>(
-      model_.legs()[static_cast<std::size_t>(leg_)].foot)];
+  chain_base_linear_ = root.linear();
+  chain_cached_ = true;
   foot_ = chain_pose_.back() * foot.placement;
 }
 
@@ -145,6 +180,16 @@ IkResult LegIk::run(const Eigen::Isometry3d& base, const Eigen::Isometry3d& targ
   return result;
 }
 
+std::span<const Eigen::Isometry3d> LegIk::solvedChainPoses() const {
+  if (!solved_chain_) return {};
+  return chain_pose_;
+}
+
+std::span<const Eigen::Vector3d> LegIk::solvedChainAxes() const {
+  if (!solved_chain_) return {};
+  return chain_axis_;
+}
+
 bool LegIk::withinLimits(const Eigen::VectorXd& q) const {
   for (int j : model_.legs()[static_cast<std::size_t>(leg_)].joints) {
     const JointLimits& limits = model_.jointLimits()[static_cast<std::size_t>(j)];
@@ -159,6 +204,7 @@ IkResult LegIk::solve(const Eigen::Isometry3d& base, const Eigen::Isometry3d& fo
                       Eigen::Ref<Eigen::VectorXd> q) {
   if (!q.allFinite() || !foot_target.matrix().allFinite() || !base.matrix().allFinite() ||
       q.size() != model_.nq()) {
+    solved_chain_ = false;
     return IkResult{};
   }
   const Leg& leg = model_.legs()[static_cast<std::size_t>(leg_)];
@@ -186,10 +232,12 @@ IkResult LegIk::solve(const Eigen::Isometry3d& base, const Eigen::Isometry3d& fo
       return r.status == IkStatus::Converged ? (r.within_limits ? 0 : 1) : 2;
     };
     const double score = result.position_error + result.orientation_error;
+    solved_chain_ = false;
     if (rank(result) < rank(best) ||
         (rank(result) == rank(best) && score < best.position_error + best.orientation_error)) {
       best = result;
       best_ = q_;
+      solved_chain_ = true;  // chain_pose_ is of q_, the last run's answer
     }
     if (rank(best) == 0) {
       break;

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <span>
 #include <vector>
 
 #include "walk/core/robot/robot_model.hpp"
@@ -57,11 +58,19 @@ class LegIk {
   /// Rows matched: 6 (pose) or 3 (position).
   int taskRows() const { return rows_; }
 
+  /// World poses and joint axes of Leg::bodies for the base and the leg joints the last solve()
+  /// returned, as forwardKinematics() computes them (the same arithmetic); empty when that
+  /// solve() left none (invalid input, or its answer came from an earlier start than the last).
+  std::span<const Eigen::Isometry3d> solvedChainPoses() const;
+  std::span<const Eigen::Vector3d> solvedChainAxes() const;
+
  private:
   // One Gauss-Newton run from the current q_; returns the final task-error norms.
   IkResult run(const Eigen::Isometry3d& base, const Eigen::Isometry3d& target);
   // Poses and world axes of the chain's bodies and the foot pose for q_ (forwardKinematics()
-  // restricted to the chain, same arithmetic).
+  // restricted to the chain, same arithmetic). When the base orientation and the leg joints
+  // are those of the previous call (bit for bit), the orientations and axes are that call's
+  // and only the positions are computed again (the same operations on the same values).
   void chainKinematics(const Eigen::Isometry3d& base);
   // j_leg_ from the chain's poses and axes (frameJacobian() restricted to the leg's columns).
   void chainJacobian();
@@ -80,6 +89,10 @@ class LegIk {
   Eigen::VectorXd lower_, upper_;  ///< (n) position limits (finite stand-ins for continuous)
   Eigen::MatrixXd j_leg_;  ///< (rows x k) foot Jacobian on the leg's k joints
   Eigen::VectorXd dq_;     ///< (k) joint step
+  Eigen::VectorXd chain_q_;              ///< (k) leg joints of the last chainKinematics()
+  Eigen::Matrix3d chain_base_linear_;    ///< base orientation of the last chainKinematics()
+  bool chain_cached_ = false;            ///< chain_q_ and chain_base_linear_ are set
+  bool solved_chain_ = false;            ///< chain_pose_ is of the last solve()'s answer
   unsigned random_state_ = 12345u;
 };
 
