@@ -36,8 +36,15 @@ class WholeBodyIk {
   double comError() const { return com_error_; }
 
  private:
+  // data_'s forward kinematics for base and q after solve() converged: the legs' bodies from
+  // the leg solvers' chains (the same arithmetic as forwardKinematics()), the others computed.
+  void kinematics(const Eigen::Isometry3d& base, const Eigen::Ref<const Eigen::VectorXd>& q);
+
   const RobotModel& model_;
   std::vector<LegIk> legs_;
+  std::vector<int> chain_leg_;    ///< per body: the leg whose chain holds it, -1 for none
+  std::vector<int> chain_index_;  ///< per body: its index in that chain
+  bool legs_disjoint_ = true;     ///< no body is in two legs' chains
   RobotData data_;
   double com_error_ = 0.0;
 };
