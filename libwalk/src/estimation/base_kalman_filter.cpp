@@ -19,22 +19,43 @@ inline double multiplyAdd(double a, double b, double acc) {
 #endif
 }
 
-// dst(i, j) = (add ? dst(i, j) : 0) + sign * sum_k lhs(i, k) rhs(k, j) for i in `rows`, j in
-// `cols`, k in `inner` (ascending): Eigen's dense product kernel sums along k in ascending order
-// into an accumulator started at 0 and then adds sign times it to the destination, so leaving out
-// terms that are exactly 0 (the other axes') gives the dense product's result bit for bit.
+using Block = Eigen::Map<Eigen::MatrixXd>;
+
+// out = m(rows, cols): the entries of m at the listed rows and columns, compact.
+Block gather(const Eigen::MatrixXd& m, const std::vector<int>& rows,
+             const std::vector<int>& cols, double* storage) {
+  Block out(storage, static_cast<Eigen::Index>(rows.size()),
+            static_cast<Eigen::Index>(cols.size()));
+  for (Eigen::Index j = 0; j < out.cols(); ++j) {
+    for (Eigen::Index i = 0; i < out.rows(); ++i) {
+      out(i, j) = m(rows[static_cast<std::size_t>(i)], cols[static_cast<std::size_t>(j)]);
+    }
+  }
+  return out;
+}
+
+// m(rows, cols) = block.
+void scatter(const Block& block, const std::vector<int>& rows, const std::vector<int>& cols,
+             Eigen::MatrixXd& m) {
+  for (Eigen::Index j = 0; j < block.cols(); ++j) {
+    for (Eigen::Index i = 0; i < block.rows(); ++i) {
+      m(rows[static_cast<std::size_t>(i)], cols[static_cast<std::size_t>(j)]) = block(i, j);
+    }
+  }
+}
+
+// dst = (add ? dst : 0) + sign * lhs rhs (inner: the summed dimension), summed along k in
+// ascending order into an accumulator started at 0 and then added to the destination, as
+// Eigen's dense product kernel does: on blocks gathered over one axis' indices (the terms of the
+// other axes, exactly 0, left out) this is the dense product's result bit for bit.
 template <typename Lhs, typename Rhs>
-void axisProduct(const std::vector<int>& rows, const std::vector<int>& inner,
-                 const std::vector<int>& cols, const Lhs& lhs, const Rhs& rhs,
-                 double sign, bool add, Eigen::MatrixXd& dst) {
-  double* out = dst.data();
-  const Eigen::Index stride = dst.outerStride();
-  for (const int j : cols) {
-    for (const int i : rows) {
+void blockProduct(const Lhs& lhs, const Rhs& rhs, Eigen::Index inner, double sign, bool add,
+                  Block& dst) {
+  for (Eigen::Index j = 0; j < dst.cols(); ++j) {
+    for (Eigen::Index i = 0; i < dst.rows(); ++i) {
       double acc = 0.0;
-      for (const int k : inner) acc = multiplyAdd(lhs(i, k), rhs(k, j), acc);
-      double& d = out[i + j * stride];
-      d = (add ? d : 0.0) + sign * acc;
+      for (Eigen::Index k = 0; k < inner; ++k) acc = multiplyAdd(lhs(i, k), rhs(k, j), acc);
+      dst(i, j) = (add ? dst(i, j) : 0.0) + sign * acc;
     }
   }
 }
@@ -82,7 +103,6 @@ BaseKalmanFilter::BaseKalmanFilter(int feet, const BaseKalmanFilterConfig& confi
   A_ = Eigen::MatrixXd::Identity(n, n);
   Q_ = Eigen::MatrixXd::Zero(n, n);
   AP_ = Eigen::MatrixXd::Zero(n, n);
-  IKC_ = Eigen::MatrixXd::Zero(n, n);
   // C: r_i = p_i - p_b (rows 3i), v_b (rows 3n + 3i), h_i = e_z' p_i (row 6n + i).
   C_ = Eigen::MatrixXd::Zero(m, n);
   for (int i = 0; i < feet; ++i) {
@@ -99,6 +119,11 @@ BaseKalmanFilter::BaseKalmanFilter(int feet, const BaseKalmanFilterConfig& confi
   K_ = Eigen::MatrixXd::Zero(n, m);
   Kt_ = Eigen::MatrixXd::Zero(m, n);
   llt_ = Eigen::LLT<Eigen::MatrixXd>(m);
+  work_storage_.assign(static_cast<std::size_t>(work_.size()) * static_cast<std::size_t>(m * m),
+                       0.0);
+  for (std::size_t w = 0; w < work_.size(); ++w) {
+    work_[w] = work_storage_.data() + w * static_cast<std::size_t>(m * m);
+  }
   // Per axis a: state p_b(a), v_b(a), p_i(a); measurements r_i(a), v_b(a) of each foot, h_i (z).
   for (int a = 0; a < 3; ++a) {
     std::vector<int>& s = state_axis_[static_cast<std::size_t>(a)];
@@ -169,19 +194,28 @@ EstimatorStatus BaseKalmanFilter::update(double dt, const Eigen::Vector3d& accel
     y_(6 * n + i) =
         contact(i) * ground_height + (1.0 - contact(i)) * x_(6 + 3 * i + 2);
   }
-  for (std::size_t a = 0; a < 3; ++a) {
-    const std::vector<int>& s = state_axis_[a];
-    axisProduct(s, s, s, A_, P_, 1.0, false, AP_);              // AP = A P
-    axisProduct(s, s, s, AP_, A_.transpose(), 1.0, false, P_);  // P = AP A'
-  }
-  P_ += Q_;
-
-  // Update: S = C P- C' + R, K = P- C' S^-1 (from the Cholesky factor of S).
+  // Per axis (its state indices s, measurement indices y; the other entries stay 0):
+  // P = A P A' + Q, PC' = P C', S = C PC'.
   for (std::size_t a = 0; a < 3; ++a) {
     const std::vector<int>& s = state_axis_[a];
     const std::vector<int>& y = measurement_axis_[a];
-    axisProduct(s, s, y, P_, C_.transpose(), 1.0, false, PCt_);  // PC' = P C'
-    axisProduct(y, s, y, C_, PCt_, 1.0, false, S_);              // S = C PC'
+    const Block Pa = gather(P_, s, s, work_[0]);
+    const Block Aa = gather(A_, s, s, work_[1]);
+    const Block Ca = gather(C_, y, s, work_[2]);
+    Block APa(work_[3], Pa.rows(), Pa.cols());
+    Block Pp(work_[4], Pa.rows(), Pa.cols());
+    Block PCta(work_[5], Pa.rows(), Ca.rows());
+    Block Sa(work_[6], Ca.rows(), Ca.rows());
+    blockProduct(Aa, Pa, Pa.rows(), 1.0, false, APa);              // AP = A P
+    blockProduct(APa, Aa.transpose(), Pa.rows(), 1.0, false, Pp);  // P = AP A'
+    for (Eigen::Index i = 0; i < Pp.rows(); ++i) {                // P += Q (diagonal)
+      Pp(i, i) += Q_(s[static_cast<std::size_t>(i)], s[static_cast<std::size_t>(i)]);
+    }
+    blockProduct(Pp, Ca.transpose(), Pp.rows(), 1.0, false, PCta);  // PC' = P C'
+    blockProduct(Ca, PCta, Pp.rows(), 1.0, false, Sa);             // S = C PC'
+    scatter(Pp, s, s, P_);
+    scatter(PCta, s, y, PCt_);
+    scatter(Sa, y, y, S_);
   }
   S_.diagonal() += r_;
   llt_.compute(S_);
@@ -196,16 +230,27 @@ EstimatorStatus BaseKalmanFilter::update(double dt, const Eigen::Vector3d& accel
   innovation_ = y_;
   innovation_.noalias() -= C_ * x_;
   x_.noalias() += K_ * innovation_;
-  // Joseph form P+ = (I - K C) P- (I - K C)' + K R K', then symmetrised against round-off.
-  IKC_.setIdentity();
-  const auto KR = [this](int i, int m) { return K_(i, m) * r_(m); };  // K R (R diagonal)
+  // Joseph form P+ = (I - K C) P- (I - K C)' + K R K' per axis, then symmetrised against
+  // round-off.
   for (std::size_t a = 0; a < 3; ++a) {
     const std::vector<int>& s = state_axis_[a];
     const std::vector<int>& y = measurement_axis_[a];
-    axisProduct(s, y, s, K_, C_, -1.0, true, IKC_);                // I - K C
-    axisProduct(s, s, s, IKC_, P_, 1.0, false, AP_);               // AP = (I - K C) P-
-    axisProduct(s, s, s, AP_, IKC_.transpose(), 1.0, false, P_);  // P = AP (I - K C)'
-    axisProduct(s, y, s, KR, K_.transpose(), 1.0, true, P_);       // P += K R K'
+    const Block Pa = gather(P_, s, s, work_[0]);
+    const Block Ka = gather(K_, s, y, work_[1]);
+    const Block Ca = gather(C_, y, s, work_[2]);
+    Block ikc(work_[3], Pa.rows(), Pa.cols());
+    ikc.setIdentity();
+    Block APa(work_[4], Pa.rows(), Pa.cols());
+    Block Pp(work_[5], Pa.rows(), Pa.cols());
+    const Eigen::Index m = Ka.cols();
+    const auto KR = [&](Eigen::Index i, Eigen::Index k) {  // K R (R diagonal)
+      return Ka(i, k) * r_(y[static_cast<std::size_t>(k)]);
+    };
+    blockProduct(Ka, Ca, m, -1.0, true, ikc);                       // I - K C
+    blockProduct(ikc, Pa, Pa.rows(), 1.0, false, APa);              // AP = (I - K C) P-
+    blockProduct(APa, ikc.transpose(), Pa.rows(), 1.0, false, Pp);  // P = AP (I - K C)'
+    blockProduct(KR, Ka.transpose(), m, 1.0, true, Pp);             // P += K R K'
+    scatter(Pp, s, s, P_);
   }
   AP_ = P_.transpose();
   P_ = 0.5 * (P_ + AP_);

@@ -72,8 +72,8 @@ void validate(const BaseKalmanFilterConfig& config, const char* prefix = "kalman
 ///
 /// A, Q, C and R never couple the x, y and z axes, so neither do P, S and K: their entries
 /// between two axes stay exactly 0. The matrix products of update() are taken axis by axis
-/// over the axis' own indices only, in the order (and so with the rounding) of the dense
-/// products, the other entries left at their 0.
+/// over the axis' own indices only (gathered into compact blocks), in the order and so with the
+/// rounding of the dense products, the other entries left at their 0.
 class BaseKalmanFilter {
  public:
   /// Throws walk::Error for feet < 1 or a config out of range.
@@ -114,13 +114,15 @@ class BaseKalmanFilter {
   int feet_ = 0;
   Eigen::VectorXd x_, x_saved_;           // N
   Eigen::MatrixXd P_, P_saved_;           // N x N
-  Eigen::MatrixXd A_, Q_, C_, AP_, IKC_;  // N x N, N x N, M x N, N x N, N x N
+  Eigen::MatrixXd A_, Q_, C_, AP_;        // N x N, N x N, M x N, N x N
   Eigen::VectorXd y_, innovation_, r_;    // M (r_: diagonal of R)
   Eigen::MatrixXd S_;                     // M x M
   Eigen::MatrixXd PCt_, K_, Kt_;          // N x M, N x M, M x N
   Eigen::LLT<Eigen::MatrixXd> llt_;       // of S (M x M)
   std::array<std::vector<int>, 3> state_axis_;        // per axis: its state indices, ascending
   std::array<std::vector<int>, 3> measurement_axis_;  // per axis: its measurement indices
+  std::vector<double> work_storage_;                  // the blocks of one axis (M x M each)
+  std::array<double*, 7> work_{};
 };
 
 }  // namespace walk
