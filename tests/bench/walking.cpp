@@ -54,6 +54,12 @@
 // solver on the whole LCP): 10.0x / 10.1x / 10.0x / 10.0x, controller 22 %. The 20x goal is
 // still not met: the controller alone is 34 % of a step (20x would need the whole step at
 // 50 us; it is 65 us).
+// With the Kalman filter's products per axis, the leg IK reusing its chain's orientations when
+// only the base moved, and the CoM iteration taking the legs' poses from the leg IK (all bit for
+// bit the same results; load average 3-7, medians of 5, before / after run back to back):
+// tick 18.7-20.4 -> 9.9-11.8 us; tick_in_loop 25.3-25.7 -> 19.6-20.2 us; real-time factor
+// 14.8-15.0x -> 16.0-16.6x, controller 34 % -> 29 % of it. Callgrind (biped_walk duration=2):
+// the controller 252 k -> 190 k instructions per tick, a whole 1 ms step 963 k -> 901 k.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
