@@ -60,6 +60,37 @@ CapturePoint makeCapturePoint(const StepAdaptationConfig& c, const FootstepPlan&
   }
 }
 
+// Convex hull of two convex regions (Andrew's monotone chain over their vertices; fixed
+// storage, no allocation).
+CaptureRegion convexHull(const CaptureRegion& a, const CaptureRegion& b) {
+  using Point = Eigen::Vector2d;
+  constexpr int kMax = 16;
+  std::array<Point, kMax> points;
+  int n = 0;
+  for (const CaptureRegion* r : {&a, &b}) {
+    for (int i = 0; i < r->size() && n < kMax; ++i) {
+      points[static_cast<std::size_t>(n++)] = r->vertex(i);
+    }
+  }
+  std::sort(points.begin(), points.begin() + n, [](const Point& p, const Point& q) {
+    return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
+  });
+  const auto turn = [](const Point& o, const Point& p, const Point& q) {
+    return (p.x() - o.x()) * (q.y() - o.y()) - (p.y() - o.y()) * (q.x() - o.x());
+  };
+  Eigen::Matrix<double, 2, Eigen::Dynamic, Eigen::ColMajor, 2, 2 * kMax> hull(2, 2 * kMax);
+  int k = 0;
+  const auto add = [&](int i, int lower) {
+    const Point& p = points[static_cast<std::size_t>(i)];
+    while (k >= lower && turn(hull.col(k - 2), hull.col(k - 1), p) <= 0.0) --k;
+    hull.col(k++) = p;
+  };
+  for (int i = 0; i < n; ++i) add(i, 2);  // lower chain
+  for (int i = n - 2, lower = k + 1; i >= 0; --i) add(i, lower);  // upper chain
+  if (k > 1) --k;  // the last point repeats the first
+  return CaptureRegion::fromCounterClockwise(hull.leftCols(k));
+}
+
 }  // namespace
 
 StepAdaptationLayer::StepAdaptationLayer(const StepAdaptationConfig& config,
@@ -86,6 +117,9 @@ void StepAdaptationLayer::reset() {
   clock_ = 0.0;
   advance_ = 0.0;
   deadline_ = -1.0;
+  recover_ = -1;
+  second_ = false;
+  transfer_active_ = false;
   landing_ = AdaptedLanding{};
 }
 
@@ -119,6 +153,52 @@ void StepAdaptationLayer::update(const SchedulePhase& phase, double t, double dt
     }
   }
 
+  // The weight transfer after an adapted swing: re-planned from the estimate when the planned
+  // transfer would not leave the DCM where the new stance foot's ankle can hold it.
+  if (phase.swing < 0 && recover_ >= 0 && phase.step >= 0 && dcm.allFinite() && com.allFinite()) {
+    const auto nw = static_cast<std::size_t>(recover_), od = 1 - nw;
+    const double t_l = phase.start + phase.duration - t;
+    if (t_l > 1e-6) {
+      const Eigen::Vector2d old_sole = phase.feet[od].position + shift_[od];
+      const Eigen::Vector2d new_sole = phase.feet[nw].position + shift_[nw];
+      const Eigen::Vector2d drift =
+          in_contact[od] && soles[od].allFinite() ? Eigen::Vector2d(soles[od] - old_sole)
+                                                  : Eigen::Vector2d::Zero();
+      const Eigen::Vector2d dcm_p = dcm - drift, com_p = com - drift;
+      const Eigen::Rotation2Dd Rn(phase.feet[nw].yaw);
+      // The pattern's DCM at the end of the transfer (its ZMP linear to zmp_end).
+      const double g = std::exp(omega_ * t_l);
+      const Eigen::Vector2d v_pat = (phase.zmp_end - reference.zmp) / t_l;
+      const Eigen::Vector2d xi_end =
+          phase.zmp_end + v_pat / omega_ + (reference.dcm - reference.zmp - v_pat / omega_) * g;
+      if (!transfer_active_) {
+        // The estimated DCM at the end of the planned transfer (the re-planned ZMP linear to
+        // the new stance foot's), from the pattern's translated by the new foot's shift.
+        const Eigen::Vector2d p_now = reference.zmp + o_p;
+        const Eigen::Vector2d p_end = phase.zmp_end + shift_[nw] + ankle_zmp_[nw];
+        const Eigen::Vector2d v = (p_end - p_now) / t_l;
+        const Eigen::Vector2d xi = p_end + v / omega_ + (dcm_p - p_now - v / omega_) * g;
+        transfer_active_ = !ankle_.contains(Rn.inverse() * (xi - xi_end - shift_[nw]), 1e-9);
+      }
+      if (transfer_active_) {
+        // Rest at the end: the new foot's shift plus its ankle's share z towards the DCM
+        // offset; the ZMP held constant until then, inside the hull of both feet's A.
+        const Eigen::Vector2d z =
+            Rn * ankle_.closestPoint(Rn.inverse() * (dcm_p - reference.dcm - shift_[nw]));
+        const Eigen::Vector2d rest = xi_end + shift_[nw] + z;
+        const Eigen::Vector2d hold = (dcm_p * g - rest) / (g - 1.0);
+        const CaptureRegion support =
+            convexHull(ankle_.transformed(phase.feet[od].yaw, old_sole),
+                       ankle_.transformed(phase.feet[nw].yaw, new_sole));
+        o_xi_ = dcm_p - reference.dcm;
+        o_c_ = com_p - reference.com_position.head<2>();
+        o_p = support.closestPoint(hold) - reference.zmp;
+        ankle_zmp_[nw] = z;
+        ++reanchors_;
+      }
+    }
+  }
+
   if (phase.swing >= 0) {
     const auto sw = static_cast<std::size_t>(phase.swing);
     const auto st = 1 - sw;
@@ -130,6 +210,9 @@ void StepAdaptationLayer::update(const SchedulePhase& phase, double t, double dt
       active_ = false;
       deadline_ = -1.0;
       landed_ = -1;
+      second_ = recover_ >= 0;  // the step after an adapted one
+      transfer_active_ = false;
+      recover_ = -1;
       // The rest of the plan translated by the stance foot's shift: no transient of its own
       // (what the robot still deviates from it is the stabilizer's, or the next re-plan's).
       o_p = zmpOffset();
@@ -152,20 +235,17 @@ void StepAdaptationLayer::update(const SchedulePhase& phase, double t, double dt
       // that would hold it still leaves A.
       if (dcm.allFinite() && com.allFinite()) {
         const Eigen::Vector2d e = dcm_p - (reference.dcm + o_xi_);
-        Eigen::Vector2d u = R.inverse() * (reference.zmp + o_p + e - stance);
-        // A step helps only forward, backward and towards the swing foot's side (the feet
-        // never cross): an error towards the stance foot's outer edge is the stabilizer's.
-        const double swing_side = st == 0 ? 1.0 : -1.0;  // +y: the left foot swings
-        if (u.y() * swing_side < 0.0) u.y() = 0.0;
+        const Eigen::Vector2d u = R.inverse() * (reference.zmp + o_p + e - stance);
         // Once re-planned, the plan follows the estimate until the landing is frozen.
         if (active_ || !ankle_.contains(u, 1e-9)) {
           const double earliest = std::max(config_.step_time, t_left / config_.max_speedup);
-          if (!active_ && config_.adapt_timing && t_left > earliest) {
+          if (!active_ && (config_.adapt_timing || second_) && t_left > earliest) {
             deadline_ = clock_ + earliest;  // step earlier
             t_r = earliest;
           }
           active_ = true;
           landed_ = phase.swing;
+          recover_ = phase.swing;
           o_xi_ = dcm_p - reference.dcm;
           o_c_ = com_p - reference.com_position.head<2>();
           // The ankle's share: the stance ZMP moved towards the DCM offset, inside A.

@@ -24,12 +24,16 @@
 /// the re-planned DCM xi_r = xi_pattern + o_xi and the error e = xi_e - xi_r, the stance ankle
 /// can hold the error while the ZMP p_r + e that keeps it still (p_r = p_pattern + o_p) stays
 /// in the ankle's share A of the sole (the sole rectangle scaled by ankle_fraction). When it
-/// leaves A (in the foot frame; the lateral part only towards the swing foot's side, since the
-/// feet never cross), the swing is re-planned: o_xi and o_c are set so that the references
-/// equal the estimate, and the stance ZMP gets the offset z, the point of A nearest to the DCM
-/// offset from the foot (o_p = D + z in single support). From then until the landing is
-/// frozen the re-plan follows the estimate on every tick (stepping is the feedback of that
-/// swing). At the start of every swing the DCM offset is reset to the stance shift,
+/// leaves A (in the foot frame, in any direction), the swing is re-planned: o_xi and o_c are
+/// set so that the references equal the estimate, and the stance ZMP gets the offset z, the
+/// point of A nearest to the DCM offset from the foot (o_p = D + z in single support). An error towards
+/// the stance foot's outer edge is re-planned too (the ankle strategy: z at A's outer edge;
+/// the swing foot lands towards the push, no closer than min_step_width, since the feet never
+/// cross; what that landing cannot take is the transfer's and the next step's, below; measured
+/// on the push experiments: without it the stance-side limit was the fixed plan's, the walk
+/// stopping on the tracking limit while the ankle still held the DCM). From then until the
+/// landing is frozen the re-plan follows the estimate on every tick (stepping is the feedback
+/// of that swing). At the start of every swing the DCM offset is reset to the stance shift,
 /// o_xi = o_p: the rest of the plan translated, without a transient of its own (the CoM offset
 /// converges to it), so that a residual error is the stabilizer's or the next re-plan's.
 ///
@@ -49,10 +53,37 @@
 /// the rest of the plan is walked translated by it. Once an adapted foot has landed, its shift
 /// is where it is estimated to be.
 ///
+/// The weight transfer after an adapted swing. When the landing could not take the whole
+/// offset (a clamped landing: towards the stance side, the feet cannot cross), the planned
+/// transfer, the ZMP linear to the new stance foot, would leave the DCM beyond that foot's
+/// ankle share, and the next swing would start from a state its 0.8 s swing cannot catch. So,
+/// on every tick of the double support after an adapted swing, with t_l the time left in it,
+/// the estimated DCM at its end under the planned transfer is predicted from the LIPM (ZMP
+/// linear from p_r to the new foot's), against the pattern's own DCM there xi_end (its ZMP
+/// linear to the schedule's) translated by the new foot's shift D'. If it lies outside A of
+/// the new foot, the transfer is re-planned from the estimate (until its end): o_xi and o_c
+/// equal the estimate, and the ZMP is held at the constant p_h that brings the DCM to rest at
+/// r = xi_end + D' + z' by the end of the transfer,
+///
+///   p_h = (xi_e e^{w t_l} - r) / (e^{w t_l} - 1),
+///
+/// z' the point of the new foot's A nearest to the DCM offset from it (the new stance's
+/// ankle share, kept for its swing), p_h clamped to the convex hull of both feet's A. Held
+/// rather than moved linearly, the ZMP stays on the old foot's edge longest, which is what
+/// moves the DCM towards the new foot fastest (measured on the push experiments, with the
+/// stance-side re-plan above and the timing below: the stance-side limit 5.0-6.56 N s, from
+/// 4.06-4.69; applied after every adapted swing instead of only when predicted necessary, it
+/// lowered the forward limit from 12.2-13.8 to 10.3-11.2 N s). Otherwise the transfer is
+/// walked as planned.
+///
 /// Timing (adapt_timing, off by default). A re-planned swing with more than
 /// max(step_time, t_p / max_speedup) left touches down then: the pattern clock runs faster
 /// until touch-down (advance() is how far it is ahead of real time), so the swing foot and the
-/// support phases follow the shortened swing.
+/// support phases follow the shortened swing. The swing right after an adapted one (the second
+/// step of a two-step recovery) adapts its timing whenever it is re-planned, adapt_timing or
+/// not: its DCM error has grown through a whole step already (measured with the transfer
+/// re-planned after every adapted swing: a stance-side push of 5.5 N s was lost without it, at
+/// 6.5 s, the wide second step landing too late, and survived with it, as did 6.5 N s).
 ///
 /// Limits (capture_point.hpp, capture_region.hpp). A landing that differs from the translated
 /// plan (d != 0) must lie in the capture_steps-step capture region of the estimated state from
@@ -180,6 +211,9 @@ class StepAdaptationLayer {
   double advance_ = 0.0;   ///< pattern time - real time [s]
   double deadline_ = -1.0; ///< real time of the adapted touch-down, < 0: the plan's
   int landed_ = -1;        ///< foot of an adapted swing whose landing is not taken yet
+  int recover_ = -1;       ///< foot of the adapted swing whose weight transfer is re-planned
+  bool second_ = false;    ///< this swing follows an adapted one (its timing is adapted)
+  bool transfer_active_ = false;  ///< the weight transfer is re-planned from the estimate
   int reanchors_ = 0;
   AdaptedLanding landing_;
 };
