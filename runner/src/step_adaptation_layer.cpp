@@ -20,6 +20,7 @@ void load(const ConfigNode& node, StepAdaptationConfig& config) {
   node.optional("max_speedup", config.max_speedup, NumberCheck::between(1.0, 10.0));
   node.optional("max_step_length", config.max_step_length, NumberCheck::between(1e-3, 5.0));
   node.optional("min_step_width", config.min_step_width, NumberCheck::between(0.0, 5.0));
+  node.optional("com_tolerance", config.com_tolerance, NumberCheck::between(0.0, 1.0));
   node.optional("capture_steps", config.capture_steps, NumberCheck::between(1, CapturePoint::kMaxSteps));
 }
 
@@ -32,6 +33,10 @@ CapturePointConfig capturePointConfig(const StepAdaptationConfig& c, const Foots
   if (!(c.ankle_fraction >= 0.0 && c.ankle_fraction <= 1.0)) {
     throw Error(std::string(kKey) + ".ankle_fraction: expected a number in [0, 1], got " +
                 std::to_string(c.ankle_fraction));
+  }
+  if (!(c.com_tolerance >= 0.0 && c.com_tolerance <= 1.0)) {
+    throw Error(std::string(kKey) + ".com_tolerance: expected a number in [0, 1], got " +
+                std::to_string(c.com_tolerance));
   }
   if (!(c.min_step_width < c.max_step_length)) {
     throw Error(std::string(kKey) + ".min_step_width: must be less than max_step_length (" +
@@ -236,8 +241,13 @@ void StepAdaptationLayer::update(const SchedulePhase& phase, double t, double dt
       if (dcm.allFinite() && com.allFinite()) {
         const Eigen::Vector2d e = dcm_p - (reference.dcm + o_xi_);
         const Eigen::Vector2d u = R.inverse() * (reference.zmp + o_p + e - stance);
+        // Or when the estimated CoM left the re-planned one by more than com_tolerance (the
+        // ankle holds the DCM, but the walk would stop on the tracking limit).
+        const bool com_off =
+            config_.com_tolerance > 0.0 &&
+            (com_p - reference.com_position.head<2>() - o_c_).norm() > config_.com_tolerance;
         // Once re-planned, the plan follows the estimate until the landing is frozen.
-        if (active_ || !ankle_.contains(u, 1e-9)) {
+        if (active_ || !ankle_.contains(u, 1e-9) || com_off) {
           const double earliest = std::max(config_.step_time, t_left / config_.max_speedup);
           if (!active_ && (config_.adapt_timing || second_) && t_left > earliest) {
             deadline_ = clock_ + earliest;  // step earlier

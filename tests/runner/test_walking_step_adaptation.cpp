@@ -203,6 +203,8 @@ TEST(WalkingStepAdaptation, BadKeysAreErrorsNamingThem) {
               "ankle_fractoin");
   expectError("controller.config.step_adaptation={enabled: true, ankle_fraction: 1.5}",
               "ankle_fraction");
+  expectError("controller.config.step_adaptation={enabled: true, com_tolerance: -0.01}",
+              "com_tolerance");
   expectError("controller.config.step_adaptation={enabled: true, capture_steps: 9}",
               "capture_steps");
   expectError("controller.config.step_adaptation={enabled: true, min_step_width: 0.5, "

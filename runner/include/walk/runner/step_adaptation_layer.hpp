@@ -24,9 +24,11 @@
 /// the re-planned DCM xi_r = xi_pattern + o_xi and the error e = xi_e - xi_r, the stance ankle
 /// can hold the error while the ZMP p_r + e that keeps it still (p_r = p_pattern + o_p) stays
 /// in the ankle's share A of the sole (the sole rectangle scaled by ankle_fraction). When it
-/// leaves A (in the foot frame, in any direction), the swing is re-planned: o_xi and o_c are
-/// set so that the references equal the estimate, and the stance ZMP gets the offset z, the
-/// point of A nearest to the DCM offset from the foot (o_p = D + z in single support). An error towards
+/// leaves A (in the foot frame, in any direction), or when the estimated CoM is farther than
+/// com_tolerance from the re-planned one (the ankle holds the DCM, but the walking controller
+/// would stop on its tracking_limit), the swing is re-planned: o_xi and o_c are set so that
+/// the references equal the estimate, and the stance ZMP gets the offset z, the point of A
+/// nearest to the DCM offset from the foot (o_p = D + z in single support). An error towards
 /// the stance foot's outer edge is re-planned too (the ankle strategy: z at A's outer edge;
 /// the swing foot lands towards the push, no closer than min_step_width, since the feet never
 /// cross; what that landing cannot take is the transfer's and the next step's, below; measured
@@ -145,6 +147,12 @@ struct StepAdaptationConfig {
   /// Key min_step_width [m] (>= 0): least lateral distance of the landing foot from the stance
   /// foot, towards the swing foot's side (feet never cross).
   double min_step_width = 0.12;
+  /// Key com_tolerance [m] (0..1, 0: off): a swing is also re-planned when the estimated CoM
+  /// is farther than this from the re-planned CoM, before the walking controller's
+  /// tracking_limit (0.05 m) stops the walk. Measured: the backward push limit 15-17.5 N s
+  /// from 14.1 (zmp_admittance), 14.1 from 12.8-13.1 (dcm_feedback); 0.03 re-planned the
+  /// unpushed long_steps plan (0.035 did not), 0.04 lost a forward cell (13.8 to 13.1 N s).
+  double com_tolerance = 0.045;
   /// Key capture_steps (1..4): N of the capture region an adapted landing must lie in.
   int capture_steps = 3;
 };
