@@ -7,7 +7,7 @@
 //
 //   bench_walking --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
-// Goals (issue 12): 50 us per tick including whole-body IK; real-time factor 20x.
+// Goals (issue 12): 50 us per tick including whole-body IK; real-time factor 20x (both met).
 //
 // tick/<generator>: one sample taken at mid single support of the first step (0.4 s into it,
 // the swing foot in the air), update() repeated on it; the IK is warm-started from the previous
@@ -60,6 +60,16 @@
 // tick 18.7-20.4 -> 9.9-11.8 us; tick_in_loop 25.3-25.7 -> 19.6-20.2 us; real-time factor
 // 14.8-15.0x -> 16.0-16.6x, controller 34 % -> 29 % of it. Callgrind (biped_walk duration=2):
 // the controller 252 k -> 190 k instructions per tick, a whole 1 ms step 963 k -> 901 k.
+// With the reduced LCP also eliminating the servo motors' rows while they are within their
+// effort limits (walk/sim/ode_lcp.hpp: the Dantzig pivoting on the 9-24 contact rows only),
+// its joint rows factored as dense blocks, and the controller speed-ups above (load average
+// 1.1-2.6, no other job running, medians of 5): tick 9.6 / 9.7 / 10.4 / 10.2 us; tick_in_loop
+// 19.5 / 19.5 / 19.7 / 19.7 us; real-time factor 21.5x / 21.5x / 21.3x / 21.3x (a second
+// series: 21.3x / 21.4x / 21.2x / 21.1x), controller 37 % of it. The same with
+// WALK_ODE_LCP=dantzig: 10.6x / 10.6x / 10.5x / 10.5x (the reduction: 2.0 times as fast). The
+// 20x goal is met. Callgrind (biped_walk duration=3, Simulation::run / 3000): 674 k
+// instructions per 1 ms step, from 957 k before this paragraph's changes (the reduced LCP
+// solve 324 k -> 218 k without ODE's Dantzig part, which fell from 127 k to 52 k).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
