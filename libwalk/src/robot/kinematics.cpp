@@ -13,17 +13,9 @@ void forwardKinematics(const RobotModel& model, RobotData& data, const Eigen::Is
   data.body_com[0] = data.body_pose[0] * bodies[0].com;
   for (std::size_t b = 1; b < bodies.size(); ++b) {
     const Body& body = bodies[b];
-    const double qj = q(body.joint);
-    // pose = parent * origin * joint motion about / along the axis (joint frame = body frame).
-    Eigen::Isometry3d& pose = data.body_pose[b];
-    pose = data.body_pose[static_cast<std::size_t>(body.parent)] * body.origin;
-    if (body.type == JointType::Prismatic) {
-      pose.translation() += pose.linear() * (body.axis * qj);
-    } else {
-      pose.linear() = pose.linear() * Eigen::AngleAxisd(qj, body.axis).toRotationMatrix();
-    }
-    data.joint_axis[b] = pose.linear() * body.axis;
-    data.body_com[b] = pose * body.com;
+    bodyPose(body, data.body_pose[static_cast<std::size_t>(body.parent)], q(body.joint),
+             data.body_pose[b], data.joint_axis[b]);
+    data.body_com[b] = data.body_pose[b] * body.com;
   }
   data.com_valid = false;
 }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "walk/core/error.hpp"
+#include "walk/core/robot/kinematics.hpp"
 
 namespace walk {
 namespace {
@@ -95,15 +96,7 @@ void LegIk::chainKinematics(const Eigen::Isometry3d& base) {
   for (std::size_t c = 0; c < chain.size(); ++c) {
     const Body& body = bodies[static_cast<std::size_t>(chain[c])];
     const double qj = q_(body.joint);
-    // pose = parent * origin * joint motion about / along the axis, as in forwardKinematics().
-    Eigen::Isometry3d& pose = chain_pose_[c];
-    pose = (c == 0 ? root : chain_pose_[c - 1]) * body.origin;
-    if (body.type == JointType::Prismatic) {
-      pose.translation() += pose.linear() * (body.axis * qj);
-    } else {
-      pose.linear() = pose.linear() * Eigen::AngleAxisd(qj, body.axis).toRotationMatrix();
-    }
-    chain_axis_[c] = pose.linear() * body.axis;
+    bodyPose(body, c == 0 ? root : chain_pose_[c - 1], qj, chain_pose_[c], chain_axis_[c]);
     chain_q_(static_cast<Eigen::Index>(c)) = qj;
   }
   chain_base_linear_ = root.linear();

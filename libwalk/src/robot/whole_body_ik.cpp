@@ -43,14 +43,8 @@ void WholeBodyIk::kinematics(const Eigen::Isometry3d& base,
       pose = leg.solvedChainPoses()[c];
       data_.joint_axis[b] = leg.solvedChainAxes()[c];
     } else {  // as forwardKinematics()
-      const double qj = q(body.joint);
-      pose = data_.body_pose[static_cast<std::size_t>(body.parent)] * body.origin;
-      if (body.type == JointType::Prismatic) {
-        pose.translation() += pose.linear() * (body.axis * qj);
-      } else {
-        pose.linear() = pose.linear() * Eigen::AngleAxisd(qj, body.axis).toRotationMatrix();
-      }
-      data_.joint_axis[b] = pose.linear() * body.axis;
+      bodyPose(body, data_.body_pose[static_cast<std::size_t>(body.parent)], q(body.joint), pose,
+               data_.joint_axis[b]);
     }
     data_.body_com[b] = pose * body.com;
   }

@@ -21,6 +21,21 @@ using Matrix6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 void forwardKinematics(const RobotModel& model, RobotData& data, const Eigen::Isometry3d& base,
                        const Eigen::Ref<const Eigen::VectorXd>& q);
 
+/// One step of forwardKinematics(): the world pose of `body` from its parent's world pose and
+/// its joint position qj (pose = parent * origin * joint motion about / along the axis; the
+/// joint frame is the body frame) and its joint axis in world axes. The leg and whole-body IK
+/// use it on their chains, so that they compute the same poses bit for bit.
+inline void bodyPose(const Body& body, const Eigen::Isometry3d& parent, double qj,
+                     Eigen::Isometry3d& pose, Eigen::Vector3d& axis) {
+  pose = parent * body.origin;
+  if (body.type == JointType::Prismatic) {
+    pose.translation() += pose.linear() * (body.axis * qj);
+  } else {
+    pose.linear() = pose.linear() * Eigen::AngleAxisd(qj, body.axis).toRotationMatrix();
+  }
+  axis = pose.linear() * body.axis;
+}
+
 /// World pose of frame `frame` (index from RobotModel::frameIndex) after forwardKinematics().
 Eigen::Isometry3d framePose(const RobotModel& model, const RobotData& data, int frame);
 
