@@ -26,10 +26,10 @@
 /// 24..36 without the motors; the real-time factor of a walk about 2x that of ODE's solver).
 ///
 /// Exactness: it is the same problem with one solution (A positive definite), so the result
-/// is ODE's up to round-off (a different factorisation and pivot order): the relative
-/// difference of the LCP solution x was at most 2e-8 per step of a 14 s biped walk, and the
-/// simulated trajectories agree to round-off (3 s of biped walking and 1.5 s of quadruped
-/// trotting end 3e-15 m apart; the test, tests/sim/test_ode_lcp_reduction.cpp, allows 1e-9 m).
+/// is ODE's up to round-off (a different factorisation and pivot order), and the simulated
+/// trajectories agree to round-off (3 s of biped walking and 1.5 s of quadruped trotting end
+/// 1.7e-15 and 2.5e-15 m apart, 0.5 s of the biped with its motors at their limits 1.3e-13 m;
+/// the test, tests/sim/test_ode_lcp_reduction.cpp, allows 1e-9 m).
 /// It is not bit-identical to ODE's solver: a run that depends on the last bit (a chaotic
 /// fall) may take another course.
 ///
