@@ -118,7 +118,9 @@ BaseKalmanFilter::BaseKalmanFilter(int feet, const BaseKalmanFilterConfig& confi
   PCt_ = Eigen::MatrixXd::Zero(n, m);
   K_ = Eigen::MatrixXd::Zero(n, m);
   Kt_ = Eigen::MatrixXd::Zero(m, n);
-  llt_ = Eigen::LLT<Eigen::MatrixXd>(m);
+  // The factor's storage for an M x M matrix (LLT(Index) leaves its status unset, which its
+  // move assignment would then read).
+  llt_.compute(Eigen::MatrixXd::Identity(m, m));
   work_storage_.assign(static_cast<std::size_t>(work_.size()) * static_cast<std::size_t>(m * m),
                        0.0);
   for (std::size_t w = 0; w < work_.size(); ++w) {
