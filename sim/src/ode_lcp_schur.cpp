@@ -5,9 +5,9 @@
 // dWorldStep hands its whole constraint problem A x = b + w (A = J M^-1 J' + CFM, lower
 // triangle, row stride dPAD(n); b and x interleaved in `pairsbx`, lo and hi in `pairslh`) to
 // the Dantzig solver dxSolveLCP. For a legged robot most of its rows are the unbounded
-// equality rows of the hinges (5 of the biped's 7 rows per joint); the Dantzig pivoting
-// nevertheless runs with the factor of all of them, at O(n^2) per pivot (walking biped:
-// n = 84..96, 38 pivots per step, 69 % of the step).
+// equality rows of the hinges (5 of a servo hinge's 6 rows, the 6th its motor); the Dantzig
+// pivoting nevertheless runs with the factor of all of them, at O(n^2) per pivot (walking
+// biped: n = 84..96, 38 pivots per step, 69 % of the step).
 //
 // With U the unbounded rows (lo = -inf, hi = +inf, no friction index) and B the others, the
 // U rows have w_U = 0, so x_U = A_UU^-1 (b_U - A_UB x_B), and x_B solves the LCP of the same
