@@ -65,12 +65,7 @@ TEST_P(EveryCombination, WalksFourStepsOntoThePlan) {
   const auto scored = walk::test::walkScored(sim);
   const WalkingScore& score = *scored;
   ASSERT_TRUE(walk::test::walkedAllSteps(sim, score, 4u));
-  for (const FootprintError& f : score.footprints()) {
-    std::printf("%s step %d (%s): landing error %.2f mm, yaw %.3f deg\n", name.c_str(),
-                f.step, f.foot == 0 ? "right" : "left", 1e3 * f.position, f.yaw * 180.0 / M_PI);
-    EXPECT_LT(f.position, 0.01) << "step " << f.step;
-    EXPECT_LT(f.yaw, 2.0 * M_PI / 180.0) << "step " << f.step;
-  }
+  walk::test::expectLandingsWithinGoals(score, name);
   const Eigen::Vector3d com = sim.groundTruth().com;  // the run's last step
   const double com_error = score.finalComError(com);
   std::printf("%s: final CoM %.2f mm from the final feet's midpoint\n", name.c_str(),

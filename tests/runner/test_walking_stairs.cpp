@@ -118,12 +118,7 @@ TEST(WalkingRamp, LandingComplianceWalksTheRampWithLevelSoles) {
   const auto scored = walk::test::walkScored(sim);
   const WalkingScore& score = *scored;
   ASSERT_TRUE(walk::test::walkedAllSteps(sim, score, 4u));
-  for (const FootprintError& f : score.footprints()) {
-    std::printf("level soles, ramp step %d (%s): landing error %.2f mm, yaw %.3f deg\n", f.step,
-                f.foot == 0 ? "right" : "left", 1e3 * f.position, f.yaw * 180.0 / M_PI);
-    EXPECT_LT(f.position, 0.01) << "step " << f.step;
-    EXPECT_LT(f.yaw, 2.0 * M_PI / 180.0) << "step " << f.step;
-  }
+  walk::test::expectLandingsWithinGoals(score, "level soles, ramp");
   EXPECT_LT(score.finalComError(sim.groundTruth().com), 0.02);
   const std::vector<std::string> names = walker.referenceNames();
   const auto it = std::find(names.begin(), names.end(), "l_sole_pitch");

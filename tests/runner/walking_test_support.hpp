@@ -2,8 +2,11 @@
 // Runs a `walking` simulation to its end while scoring the walk from the ground truth: the
 // controller's plan anchored on the true initial soles (r_sole, l_sole), every footprint
 // measured from the true sole poses after each step (walking_score.hpp).
+#include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <memory>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -39,6 +42,17 @@ inline ::testing::AssertionResult walkedAllSteps(const sim::Simulation& sim,
                                          << " footprints measured";
   }
   return ::testing::AssertionSuccess();
+}
+
+// Prints every footprint's landing error (`label` step N (foot): ...) and expects each within
+// the flat-ground goals of issue 12: 1 cm in position, 2 degrees in yaw.
+inline void expectLandingsWithinGoals(const runner::WalkingScore& score, const std::string& label) {
+  for (const runner::FootprintError& f : score.footprints()) {
+    std::printf("%s step %d (%s): landing error %.2f mm, yaw %.3f deg\n", label.c_str(), f.step,
+                f.foot == 0 ? "right" : "left", 1e3 * f.position, f.yaw * 180.0 / M_PI);
+    EXPECT_LT(f.position, 0.01) << label << " step " << f.step;
+    EXPECT_LT(f.yaw, 2.0 * M_PI / 180.0) << label << " step " << f.step;
+  }
 }
 
 }  // namespace walk::test
