@@ -31,7 +31,8 @@ Eigen::Vector2d soleCop(const StabilizerFoot& foot, const Eigen::Isometry3d& sol
 
 SoleCompliance::SoleCompliance(const SoleComplianceConfig& config) : config_(config) {
   if (!(config.gain >= 0.0) || !(config.dead_band >= 0.0 && config.dead_band <= 1.0) ||
-      !(config.follow_time > 0.0) || !(config.follow_dead_band >= 0.0) || !(config.max_rotation > 0.0) || !(config.min_force > 0.0)) {
+      !(config.follow_time > 0.0) || !(config.follow_dead_band >= 0.0) ||
+      !(config.max_rotation > 0.0) || !(config.min_force > 0.0)) {
     throw Error("SoleComplianceConfig: gain, follow_dead_band >= 0, dead_band in [0, 1], "
                 "follow_time, max_rotation, min_force > 0");
   }
